@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="puma560_DrivenManipulator" guid="{460f4e51-e1a5-05f4-dd32-7db2792c9ca5}" description="Manipulator with its joint velocity PI drive inside, integrated with the L-stable ROS2 method for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="puma560_DrivenManipulator" guid="{0e5f9c49-a4c0-b6b1-7c83-2332eddfaa81}" description="Manipulator with its joint velocity PI drive inside, integrated with the L-stable ROS2 method for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="puma560_DrivenManipulator" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" />
   <UnitDefinitions>
     <Unit name="N.m">
@@ -282,7 +282,7 @@
       <Boolean />
     </ScalarVariable>
     <ScalarVariable name="max_step" valueReference="73" description="largest internal ROS2 step (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0001" />
+      <Real unit="s" start="0.001" />
     </ScalarVariable>
     <ScalarVariable name="outside_limits[1]" valueReference="7" description="joint is beyond its URDF position limits" causality="local" variability="discrete" initial="calculated">
       <Boolean />
@@ -427,6 +427,12 @@
     </ScalarVariable>
     <ScalarVariable name="xi0[6]" valueReference="115" description="initial integral state (g(q0) / Ki holds the arm against gravity), joint_6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="-0.000000000000000000004621412771753779" />
+    </ScalarVariable>
+    <ScalarVariable name="tolerance" valueReference="116" description="local error tolerance of an internal ROS2 step, relative to 1 + |y| (0: fixed steps of max_step)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0001" />
+    </ScalarVariable>
+    <ScalarVariable name="next_substep" valueReference="117" description="the internal step the next communication step starts with" causality="local" variability="continuous" initial="calculated">
+      <Real unit="s" />
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -17,14 +17,15 @@ fn export(path: &str, task: TaskSpace, tag: &str) -> (Robot, Unpacked) {
     (robot, fmu)
 }
 
-/// q after `duration` s of constant vd, at communication step h.
+/// q after `duration` s of constant vd, at communication step h, with internal steps of
+/// at most `max_step` (`fixed`: all of it, no error control).
 #[allow(clippy::too_many_arguments)]
 fn run(
     fmu: &Unpacked,
     name: &str,
     n: usize,
     gains: [f64; 3],
-    max_step: f64,
+    (max_step, fixed): (f64, bool),
     q0: &[f64],
     vd: &[f64],
     h: f64,
@@ -33,6 +34,9 @@ fn run(
     let slave = fmu.instantiate(name);
     assert_eq!(set_scalar_gains(&slave, fmu, n, gains), Status::Ok);
     assert_eq!(slave.set(&[fmu.vr("max_step")], &[max_step]), Status::Ok);
+    if fixed {
+        assert_eq!(slave.set(&[fmu.vr("tolerance")], &[0.0]), Status::Ok);
+    }
     assert_eq!(slave.set(&vrs(fmu, "xi0", n), &vec![0.0; n]), Status::Ok);
     assert_eq!(slave.set(&vrs(fmu, "q0", n), q0), Status::Ok);
     slave.initialize(0.0);
@@ -57,7 +61,17 @@ fn huge_drive_gains_run_stably_at_one_millisecond() {
     let q0 = [0.1, 0.6, -2.0, 0.3, 0.5, -0.2];
     let vd = [0.2, -0.1, 0.15, 0.3, -0.2, 0.25];
     // (kp + gamma) / lambda_min(M) ~ 1e7 / 4e-5: eleven orders beyond the explicit limit at 1 ms.
-    let out = run(&fmu, "stiff", n, [1.0, 1.0, 1e7], 1e-3, &q0, &vd, 1e-3, 0.5);
+    let out = run(
+        &fmu,
+        "stiff",
+        n,
+        [1.0, 1.0, 1e7],
+        (1e-3, false),
+        &q0,
+        &vd,
+        1e-3,
+        0.5,
+    );
     let (q, qd, tau) = (&out[..n], &out[n..2 * n], &out[2 * n..]);
     for i in 0..n {
         // The drive holds qd on vd, so q moves by vd t.
@@ -86,9 +100,9 @@ fn internal_integration_is_second_order() {
     let n = robot.dof();
     let (q0, vd) = ([0.4, -0.3], [0.5, -0.4]);
     let gains = [30.0, 60.0, 20.0];
-    let reference = run(&fmu, "order-ref", n, gains, 2e-6, &q0, &vd, 1e-3, 0.3);
+    let reference = run(&fmu, "order-ref", n, gains, (2e-6, true), &q0, &vd, 1e-3, 0.3);
     let error = |max_step: f64, name: &str| {
-        let out = run(&fmu, name, n, gains, max_step, &q0, &vd, 1e-3, 0.3);
+        let out = run(&fmu, name, n, gains, (max_step, true), &q0, &vd, 1e-3, 0.3);
         out[..2 * n]
             .iter()
             .zip(&reference)

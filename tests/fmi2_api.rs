@@ -157,12 +157,26 @@ fn wrong_guid_and_broken_resources_refuse_instantiation() {
 
 #[test]
 fn fmu_state_round_trips_are_bit_exact() {
-    let (robot, fmu) = cicese(UnitKind::Manipulator, "state");
+    // The Manipulator's torque input, and the DrivenManipulator's velocity input under a
+    // stiff drive (its error-controlled step size is part of the state).
+    for (unit, input, gamma) in [
+        (UnitKind::Manipulator, "tau", None),
+        (UnitKind::DrivenManipulator, "vd", Some(1e6)),
+    ] {
+        state_round_trip(unit, input, gamma);
+    }
+}
+
+fn state_round_trip(unit: UnitKind, input: &str, gamma: Option<f64>) {
+    let (robot, fmu) = cicese(unit, &format!("state-{unit}"));
     let slave = fmu.instantiate("state");
     assert_eq!(slave.set(&vrs(&fmu, "q0", 2), &[0.3, 0.2]), Status::Ok);
+    if let Some(gamma) = gamma {
+        assert_eq!(slave.set(&vrs(&fmu, "gamma", 2), &[gamma; 2]), Status::Ok);
+    }
     slave.initialize(0.0);
-    let (tau, q) = (vrs(&fmu, "tau", 2), vrs(&fmu, "q", 2));
-    assert_eq!(slave.set(&tau, &[1.0, -0.5]), Status::Ok);
+    let (input, q) = (vrs(&fmu, input, 2), vrs(&fmu, "q", 2));
+    assert_eq!(slave.set(&input, &[1.0, -0.5]), Status::Ok);
     for k in 0..50 {
         slave.step(k as f64 * 1e-3, 1e-3);
     }
@@ -183,7 +197,11 @@ fn fmu_state_round_trips_are_bit_exact() {
     );
     let run = || {
         for k in 50..150 {
-            assert_eq!(slave.step(k as f64 * 1e-3, 1e-3), Status::Ok);
+            // An input that changes, as in a closed loop.
+            let value = (k as f64 * 0.1).sin();
+            assert_eq!(slave.set(&input, &[value, -value]), Status::Ok);
+            // A warning (e.g. a torque demand beyond tau_max, once) is fine here.
+            assert!(slave.step(k as f64 * 1e-3, 1e-3) <= Status::Warning);
         }
         slave.get_vec(&q)
     };

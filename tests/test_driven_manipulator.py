@@ -5,7 +5,8 @@ tolerances integrate
     M(q) qdd + C(q, qd) qd + g(q) = Kp (vd - qd) + Ki xi,   xi' = vd - qd,
     Kp = kp + gamma, Ki = ki + (ki / kp) gamma,
 with vd held over each communication step, interval by interval. ROS2 is second order: the
-error shrinks like max_step^2. At gamma = 1e7 and a 1 ms communication step the unit stays
+error shrinks like max_step^2 in fixed steps, and error control keeps it at least as small as the
+fixed 0.1 ms steps the unit took before, with fewer steps. At gamma = 1e7 and a 1 ms communication step the unit stays
 accurate and qd follows vd, where the separate PiDrive + Manipulator pair (torque held over
 the step, stable only for h < 2 lambda_min{M} / (kp + gamma)) blows up.
 """
@@ -48,9 +49,10 @@ def held_velocity(n, step, steps, amplitude=0.5, period=0.4):
     return amplitude * np.sin(2 * np.pi * t / period + np.arange(n)[None, :])
 
 
-def run_driven_manipulator(open_fmu, unzip_dir, q0, vd_per_step, step, kp, ki, gamma, max_step=None):
+def run_driven_manipulator(open_fmu, unzip_dir, q0, vd_per_step, step, kp, ki, gamma, max_step=None,
+                           tolerance=None):
     """(q, qd, xi) at every communication point: vd_per_step[k] is set before the step from t_k;
-    the same gains on every joint, starting from rest with xi = 0."""
+    the same gains on every joint, starting from rest with xi = 0. `tolerance` 0: fixed steps."""
     unit = open_fmu(unzip_dir)
     start = dict(zip(unit.vector_names("q0"), q0)) | dict.fromkeys(unit.vector_names("xi0"), 0.0)
     start |= dict.fromkeys(unit.vector_names("qd0"), 0.0)
@@ -58,6 +60,8 @@ def run_driven_manipulator(open_fmu, unzip_dir, q0, vd_per_step, step, kp, ki, g
         start |= dict.fromkeys(unit.vector_names(name), value)
     if max_step is not None:
         start["max_step"] = max_step
+    if tolerance is not None:
+        start["tolerance"] = tolerance
     unit.initialize(start)
     vd_names = unit.vector_names("vd")
     states = [[unit.get("q"), unit.get("qd"), unit.get("xi")]]
@@ -104,7 +108,7 @@ def test_matches_the_stiff_reference_with_second_order_error(
     )
     errors = []
     for max_step in max_steps:
-        actual = run_driven_manipulator(open_fmu, unzip_dir, q0, vd, step, kp, ki, gamma, max_step)
+        actual = run_driven_manipulator(open_fmu, unzip_dir, q0, vd, step, kp, ki, gamma, max_step, tolerance=0.0)
         errors.append(max(np.abs(a - e).max() for a, e in zip(actual, expected)))
     ratios = [coarse / fine for coarse, fine in zip(errors, errors[1:])]
     # Halving max_step divides a second-order error by ~4 (3.4 at the coarse end, pre-asymptotic).
@@ -192,3 +196,49 @@ def test_recorded_state_z_converges_to_the_continuous_loop(exported, continuous_
     assert np.all((1.7 < ratios) & (ratios < 2.3)), f"{kind} {master}: errors (x~, xi, |z|) {errors}, ratios {ratios}"
     # The velocity error right after the initial jump dominates |z|: O(h) with a large constant.
     assert max(errors[1][:2]) < 2e-3 and errors[1][2] < 0.03, f"{kind} {master}: errors (x~, xi, |z|) {errors}"
+
+
+
+UR5_Q0 = [0.1, -1.0, 1.2, -0.4, 1.1, 0.3]
+# Max |error| in (q, qd, xi) against Radau of the fixed 0.1 ms steps this unit took before its
+# steps were error-controlled (rad, rad/s, rad s), on the run below.
+FIXED_STEP_ERRORS = {
+    1e4: {"q": 1.82e-6, "qd": 5.10e-3, "xi": 1.82e-6},
+    1e7: {"q": 8.38e-10, "qd": 4.19e-9, "xi": 8.38e-10},
+    1e10: {"q": 8.40e-10, "qd": 4.20e-9, "xi": 8.40e-10},
+}
+
+
+def ur5_against_radau(exported_driven_manipulator, extracted_fmu, open_fmu, gamma, tolerance=None):
+    """Max |error| of q, qd and xi over 50 steps of 1 ms of a held sinusoidal vd from rest."""
+    kp, ki, step, steps = 20.0, 100.0, 1e-3, 50
+    unzip_dir = extracted_fmu(exported_driven_manipulator("ur5", "pose"))
+    robot_model = reference.RobotReference(ROBOTS_DIR / "ur5.urdf", "pose")
+    n, q0 = robot_model.dof, np.array(UR5_Q0)
+    vd = held_velocity(n, step, steps)
+    actual = run_driven_manipulator(open_fmu, unzip_dir, q0, vd, step, kp, ki, gamma, tolerance=tolerance)
+    expected = reference.DrivenPlantReference(robot_model, *drive_gains(kp, ki, gamma)).simulate(
+        q0, np.zeros(n), vd, step, rtol=1e-10, atol=1e-13
+    )
+    return {name: np.abs(a - e).max() for name, a, e in zip(("q", "qd", "xi"), actual, expected)}
+
+
+@pytest.mark.parametrize("gamma", list(FIXED_STEP_ERRORS))
+def test_error_controlled_steps_keep_the_accuracy_against_radau(
+    exported_driven_manipulator, extracted_fmu, open_fmu, gamma
+):
+    errors = ur5_against_radau(exported_driven_manipulator, extracted_fmu, open_fmu, gamma)
+    # 2 % above the old figures is the same accuracy (the reference itself is good to ~1e-10 rad).
+    worse = {name: (error, FIXED_STEP_ERRORS[gamma][name]) for name, error in errors.items()
+             if error > 1.02 * FIXED_STEP_ERRORS[gamma][name]}
+    assert not worse, f"gamma {gamma:g}: (error, fixed-step error) {worse}"
+
+
+def test_a_tighter_tolerance_gives_a_smaller_error(exported_driven_manipulator, extracted_fmu, open_fmu):
+    """At gamma = 1e4 the drive's response to each jump of vd is resolved, within the tolerance."""
+    coarse, fine = (
+        ur5_against_radau(exported_driven_manipulator, extracted_fmu, open_fmu, 1e4, tolerance)
+        for tolerance in (1e-3, 1e-5)
+    )
+    for name in coarse:
+        assert fine[name] < coarse[name] / 20, f"{name}: {coarse[name]:.2e} at 1e-3, {fine[name]:.2e} at 1e-5"

@@ -108,6 +108,8 @@ def spec_variables(kind, n, task):
             joint_vector("v_err", "output", "continuous", "rad/s")
             joint_vector("xi", "local", "continuous", "rad")
             drive_gains(joint_vector)
+            table["tolerance"] = ("Real", "parameter", "fixed", None)
+            table["next_substep"] = ("Real", "local", "continuous", "s")
         joint_vector("q", "output", "continuous", "rad")
         joint_vector("qd", "output", "continuous", "rad/s")
         joint_vector("q0", "parameter", "fixed", "rad")
