@@ -11,7 +11,7 @@ pub fn forward_kinematics(robot: &Robot, ws: &mut Workspace, q: &[f64]) {
     assert_eq!(q.len(), robot.dof(), "q has one entry per joint");
     let mut parent = Transform::IDENTITY;
     for (i, joint) in robot.joints.iter().enumerate() {
-        parent = parent * joint.transform(q[i]);
+        parent = joint.place(&parent, q[i]);
         ws.placements[i] = parent;
     }
     ws.tip_placement = parent * robot.tip_placement;
@@ -22,7 +22,7 @@ pub fn forward_kinematics(robot: &Robot, ws: &mut Workspace, q: &[f64]) {
 pub fn motion_subspaces(robot: &Robot, ws: &mut Workspace) {
     for (i, joint) in robot.joints.iter().enumerate() {
         let m = &ws.placements[i];
-        let axis = m.rotation * joint.axis;
+        let axis = joint.world_axis(&m.rotation);
         ws.axes[i] = if joint.kind.is_prismatic() {
             Motion::new(axis, nalgebra::Vector3::zeros())
         } else {

@@ -14,7 +14,7 @@ pub use drive_file::{DriveFileError, drive_file_beside};
 pub use drive_train::{DEFAULT_COULOMB_WIDTH, DriveTrain, UrdfDrive};
 pub use error::{LoadError, ModelError};
 
-use crate::spatial::{Inertia, Transform, skew};
+use crate::spatial::{Inertia, Transform, sin_cos, skew};
 use nalgebra::{Matrix3, Vector3};
 
 /// Standard gravity, pointing down the root link's z axis.
@@ -81,6 +81,12 @@ pub struct Joint {
     // R(q) = R0 + sin q R0[a] + (1 - cos q) R0[a]^2 (Rodrigues) without a matrix product.
     rotation_sin: Matrix3<f64>,
     rotation_versine: Matrix3<f64>,
+    /// Some(k) when the axis is the unit vector e_k of the joint frame (UR5's and the
+    /// Panda's all are): a rotation about it then turns two columns of the rotation
+    /// before it, and the world axis is column k of the joint's world rotation.
+    axis_column: Option<usize>,
+    /// The placement has no rotation (URDF rpy = 0 0 0), so it adds only its offset.
+    placement_is_translation: bool,
 }
 
 impl Joint {
@@ -103,6 +109,46 @@ impl Joint {
             urdf_drive,
             rotation_sin: placement.rotation * a,
             rotation_versine: placement.rotation * a * a,
+            axis_column: (0..3).find(|&k| axis == Vector3::ith(k, 1.0)),
+            placement_is_translation: placement.rotation == Matrix3::identity(),
+        }
+    }
+
+    /// The joint frame in the world at joint position `q`, `parent * self.transform(q)`
+    /// with `parent` the previous joint frame in the world, without the products by
+    /// the zeros of a coordinate axis or of an unrotated placement.
+    #[inline]
+    pub fn place(&self, parent: &Transform, q: f64) -> Transform {
+        let axis_column = match (self.kind, self.axis_column) {
+            (JointKind::Prismatic, _) => None,
+            (_, Some(k)) => Some(k),
+            (_, None) => return *parent * self.transform(q),
+        };
+        let fixed = if self.placement_is_translation {
+            parent.rotation
+        } else {
+            parent.rotation * self.placement.rotation
+        };
+        let origin = parent.rotation * self.placement.translation + parent.translation;
+        let Some(k) = axis_column else {
+            return Transform::new(fixed, origin + self.world_axis(&fixed) * q);
+        };
+        let (s, c) = sin_cos(q);
+        let rotation = match k {
+            0 => turn_columns::<1, 2>(&fixed, s, c),
+            1 => turn_columns::<2, 0>(&fixed, s, c),
+            _ => turn_columns::<0, 1>(&fixed, s, c),
+        };
+        Transform::new(rotation, origin)
+    }
+
+    /// The joint axis in the world, given the world rotation of the joint frame (or,
+    /// the same for this axis, of the frame before the joint's motion).
+    #[inline]
+    pub fn world_axis(&self, rotation: &Matrix3<f64>) -> Vector3<f64> {
+        match self.axis_column {
+            Some(k) => rotation.column(k).into_owned(),
+            None => rotation * self.axis,
         }
     }
 
@@ -115,7 +161,7 @@ impl Joint {
                 self.placement.translation + self.placement.rotation * self.axis * q,
             ),
             JointKind::Revolute | JointKind::Continuous => {
-                let (s, c) = q.sin_cos();
+                let (s, c) = sin_cos(q);
                 Transform::new(
                     self.placement.rotation + self.rotation_sin * s + self.rotation_versine * (1.0 - c),
                     self.placement.translation,
@@ -123,6 +169,17 @@ impl Joint {
             }
         }
     }
+}
+
+/// `rotation * R_k(q)` for the rotation R_k about e_k, (I, J, k) cyclic, given sin q
+/// and cos q: R_k sends e_I to c e_I + s e_J and e_J to c e_J - s e_I.
+#[inline]
+fn turn_columns<const I: usize, const J: usize>(rotation: &Matrix3<f64>, s: f64, c: f64) -> Matrix3<f64> {
+    let (column_i, column_j) = (rotation.column(I), rotation.column(J));
+    let mut turned = *rotation;
+    turned.set_column(I, &(column_i * c + column_j * s));
+    turned.set_column(J, &(column_j * c - column_i * s));
+    turned
 }
 
 /// Where a URDF link sits: rigidly attached to the body of `joint` (None: the fixed base).
@@ -216,5 +273,43 @@ impl Robot {
             joint.drive = *drive;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn place_is_the_product_with_the_joint_transform() {
+        let parent = Transform::from_xyz_rpy([0.3, -0.2, 0.5], [0.4, -1.1, 2.0]);
+        let axes = [
+            Vector3::x(),
+            Vector3::y(),
+            Vector3::z(),
+            Vector3::new(0.6, 0.0, -0.8),
+        ];
+        let limits = JointLimits {
+            lower: -1.0,
+            upper: 1.0,
+            effort: 1.0,
+            velocity: 1.0,
+        };
+        for kind in [JointKind::Revolute, JointKind::Prismatic] {
+            for axis in axes {
+                for rpy in [[0.0; 3], [1.5707963267948966, 0.0, -0.3]] {
+                    let placement = Transform::from_xyz_rpy([0.1, 0.0, 0.2], rpy);
+                    let joint = Joint::new("j".into(), kind, axis, placement, limits, UrdfDrive::default());
+                    for q in [-2.5, 0.0, 0.7] {
+                        let expected = parent * joint.transform(q);
+                        let placed = joint.place(&parent, q);
+                        assert!((placed.rotation - expected.rotation).amax() < 1e-15);
+                        assert!((placed.translation - expected.translation).amax() < 1e-15);
+                        let axis_in_world = expected.rotation * axis;
+                        assert!((joint.world_axis(&placed.rotation) - axis_in_world).amax() < 1e-15);
+                    }
+                }
+            }
+        }
     }
 }
