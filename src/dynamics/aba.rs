@@ -38,8 +38,12 @@ pub fn aba<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64], qd: &[f64], tau:
         ws.axis_inertias[i] = d;
         ws.bias_torques[i] = u;
         if i > 0 {
-            let reduced = ws.articulated[i] - u_axis * (u_axis.transpose() / d);
-            let bias = ws.bias_forces[i] + reduced * ws.accelerations[i].to_vector() + u_axis * (u / d);
+            // I^a = I^A - U U^T / D and p^a = p + I^a c + U u / D = p + I^A c + U (u - U.c) / D:
+            // one 6x6 product by c instead of two.
+            let c = ws.accelerations[i].to_vector();
+            let bias = ws.bias_forces[i] + ws.articulated[i] * c + u_axis * ((u - u_axis.dot(&c)) / d);
+            let mut reduced = ws.articulated[i];
+            reduced.ger(-1.0 / d, &u_axis, &u_axis, 1.0);
             ws.articulated[i - 1] += reduced;
             ws.bias_forces[i - 1] += bias;
         }
