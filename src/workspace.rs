@@ -19,7 +19,6 @@ pub struct Workspace {
     /// Body inertias.
     pub inertias: Vec<Inertia>,
     pub velocities: Vec<Motion>,
-    pub accelerations: Vec<Motion>,
     pub forces: Vec<Force>,
     pub composites: Vec<Inertia>,
     pub(crate) articulated: Vec<Matrix6<f64>>,
@@ -68,7 +67,6 @@ impl Workspace {
             axis_rates: vec![Motion::ZERO; n],
             inertias: vec![Inertia::ZERO; n],
             velocities: vec![Motion::ZERO; n],
-            accelerations: vec![Motion::ZERO; n],
             forces: vec![Force::ZERO; n],
             composites: vec![Inertia::ZERO; n],
             articulated: vec![Matrix6::zeros(); n],

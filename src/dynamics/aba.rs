@@ -10,6 +10,12 @@ use nalgebra::{DVector, Vector6};
 /// I^A_{i-1} += I^A_i - U_i U_i^T / D_i with U_i = I^A_i S_i, D_i = S_i . U_i + armature_i
 /// (Pinocchio adds the armature to D the same way).
 ///
+/// The acceleration a_i = b_i + sum_{k<=i} S_k qdd_k splits off its part
+/// b_i = -gravity + sum_{k<=i} v_k x S_k qd_k, known after the first pass, into each
+/// body's bias force p_i = I_i b_i + v_i x* I_i v_i. The recursion then runs on the
+/// remaining accelerations, whose velocity-product terms c_i are zero, so the
+/// backward pass needs no product of the articulated inertia with c_i.
+///
 /// # Panics
 /// If a vector does not have one entry per joint.
 pub fn aba<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64], qd: &[f64], tau: &[f64]) -> &'w DVector<f64> {
@@ -20,14 +26,15 @@ pub fn aba<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64], qd: &[f64], tau:
     );
     world_bodies(robot, ws, q);
     let mut v = Motion::ZERO;
+    let mut bias_acceleration = Motion::new(-robot.gravity, nalgebra::Vector3::zeros());
     for i in 0..n {
         let joint_velocity = ws.axes[i] * qd[i];
         v += joint_velocity;
-        // The velocity-product acceleration c_i, kept in `accelerations` until pass 3.
-        ws.accelerations[i] = v.cross(&joint_velocity);
+        bias_acceleration += v.cross(&joint_velocity);
         let inertia = &ws.inertias[i];
         ws.articulated[i] = inertia.to_matrix();
-        ws.bias_forces[i] = v.cross_force(&inertia.mul_motion(&v)).to_vector();
+        let bias = inertia.mul_motion(&bias_acceleration) + v.cross_force(&inertia.mul_motion(&v));
+        ws.bias_forces[i] = bias.to_vector();
     }
     for i in (0..n).rev() {
         let s = ws.axes[i].to_vector();
@@ -38,26 +45,16 @@ pub fn aba<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64], qd: &[f64], tau:
         ws.axis_inertias[i] = d;
         ws.bias_torques[i] = u;
         if i > 0 {
-            // I^a = I^A - U U^T / D and p^a = p + I^a c + U u / D = p + I^A c + U (u - U.c) / D:
-            // one 6x6 product by c instead of two.
-            let c = ws.accelerations[i].to_vector();
-            let bias = ws.bias_forces[i] + ws.articulated[i] * c + u_axis * ((u - u_axis.dot(&c)) / d);
-            let mut reduced = ws.articulated[i];
-            reduced.ger(-1.0 / d, &u_axis, &u_axis, 1.0);
-            ws.articulated[i - 1] += reduced;
+            let (parents, children) = ws.articulated.split_at_mut(i);
+            let parent = &mut parents[i - 1];
+            *parent += children[0];
+            parent.ger(-1.0 / d, &u_axis, &u_axis, 1.0);
+            let bias = ws.bias_forces[i] + u_axis * (u / d);
             ws.bias_forces[i - 1] += bias;
         }
     }
-    let mut a = Vector6::new(
-        -robot.gravity.x,
-        -robot.gravity.y,
-        -robot.gravity.z,
-        0.0,
-        0.0,
-        0.0,
-    );
+    let mut a = Vector6::zeros();
     for i in 0..n {
-        a += ws.accelerations[i].to_vector();
         let qdd = (ws.bias_torques[i] - ws.articulated_axes[i].dot(&a)) / ws.axis_inertias[i];
         a += ws.axes[i].to_vector() * qdd;
         ws.qdd[i] = qdd;
