@@ -297,7 +297,7 @@ mod tests {
         };
         for kind in [JointKind::Revolute, JointKind::Prismatic] {
             for axis in axes {
-                for rpy in [[0.0; 3], [1.5707963267948966, 0.0, -0.3]] {
+                for rpy in [[0.0; 3], [std::f64::consts::FRAC_PI_2, 0.0, -0.3]] {
                     let placement = Transform::from_xyz_rpy([0.1, 0.0, 0.2], rpy);
                     let joint = Joint::new("j".into(), kind, axis, placement, limits, UrdfDrive::default());
                     for q in [-2.5, 0.0, 0.7] {

@@ -1,9 +1,12 @@
+// The polynomial coefficients are fdlibm's, digit for digit.
+#![allow(clippy::excessive_precision)]
+
 use std::f64::consts::FRAC_2_PI;
 
 // pi/2 = PIO2_HI + PIO2_LO to 86 bits; PIO2_HI has 33 bits, so n PIO2_HI is exact for
 // |n| < 2^20 (fdlibm's pio2_1 and pio2_1t).
-const PIO2_HI: f64 = 1.570_796_326_734_125_614_17;
-const PIO2_LO: f64 = 6.077_100_506_506_192_249_32e-11;
+const PIO2_HI: f64 = f64::from_bits(0x3FF9_21FB_5440_0000);
+const PIO2_LO: f64 = f64::from_bits(0x3DD0_B461_1A62_6331);
 
 const ROUNDING_SHIFT: f64 = 6_755_399_441_055_744.0;
 
@@ -17,7 +20,7 @@ const REDUCTION_LIMIT: f64 = 1.0e5;
 /// |x| >= 1e5 go to libm.
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    if !(x.abs() < REDUCTION_LIMIT) {
+    if x.is_nan() || x.abs() >= REDUCTION_LIMIT {
         return x.sin_cos();
     }
     // Adding and subtracting 1.5 2^52 rounds to the nearest integer without a libm call.
