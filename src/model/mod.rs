@@ -14,7 +14,7 @@ pub use drive_file::{DriveFileError, drive_file_beside};
 pub use drive_train::{DEFAULT_COULOMB_WIDTH, DriveTrain, UrdfDrive};
 pub use error::{LoadError, ModelError};
 
-use crate::spatial::{Inertia, Transform, sin_cos, skew};
+use crate::spatial::{Inertia, Transform, skew};
 use nalgebra::{Matrix3, Vector3};
 
 /// Standard gravity, pointing down the root link's z axis.
@@ -133,7 +133,7 @@ impl Joint {
         let Some(k) = axis_column else {
             return Transform::new(fixed, origin + self.world_axis(&fixed) * q);
         };
-        let (s, c) = sin_cos(q);
+        let (s, c) = q.sin_cos();
         let rotation = match k {
             0 => turn_columns::<1, 2>(&fixed, s, c),
             1 => turn_columns::<2, 0>(&fixed, s, c),
@@ -161,7 +161,7 @@ impl Joint {
                 self.placement.translation + self.placement.rotation * self.axis * q,
             ),
             JointKind::Revolute | JointKind::Continuous => {
-                let (s, c) = sin_cos(q);
+                let (s, c) = q.sin_cos();
                 Transform::new(
                     self.placement.rotation + self.rotation_sin * s + self.rotation_versine * (1.0 - c),
                     self.placement.translation,

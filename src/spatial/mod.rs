@@ -2,12 +2,10 @@
 //! rigid transforms and rigid-body inertias, all in (linear, angular) order.
 
 mod inertia;
-mod sin_cos;
 mod transform;
 mod vector;
 
 pub use inertia::Inertia;
-pub use sin_cos::sin_cos;
 pub use transform::Transform;
 pub use vector::{Force, Motion};
 
