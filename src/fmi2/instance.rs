@@ -7,7 +7,7 @@ use super::snapshot::{Owner, Snapshot};
 use super::state_machine::{Call, State};
 use super::types::{CallbackFunctions, Status};
 use crate::fmus::Unit;
-use crate::fmus::variables::{Causality, ValueType, Values, Variability, Variable};
+use crate::fmus::variables::{Access, Causality, Settable, ValueType, Values, Variable};
 use std::ffi::CString;
 use std::fmt;
 
@@ -29,6 +29,8 @@ pub struct Instance {
     warned: bool,
     /// The value references of the Real outputs, checked finite after every change.
     outputs: Vec<usize>,
+    /// Per value type, what set and get check of each value reference.
+    accesses: [Vec<Access>; 3],
     /// What FMU states must belong to.
     owner: Owner,
 }
@@ -87,7 +89,10 @@ impl Instance {
             .filter(|v| v.causality == Causality::Output && v.value_type() == ValueType::Real)
             .map(|v| v.vr as usize)
             .collect();
+        let accesses =
+            [ValueType::Real, ValueType::Integer, ValueType::Boolean].map(|t| unit.table().accesses(t));
         Ok(Box::new(Instance {
+            accesses,
             owner: Owner {
                 kind,
                 guid: guid.to_owned(),
@@ -230,7 +235,6 @@ impl Instance {
     /// Every output must be a number the importer can use: a NaN or infinity means the
     /// inputs or parameters are beyond what the math handles.
     fn check_outputs(&self) -> Result<(), Failure> {
-        let table = self.unit.table();
         let bad = self
             .outputs
             .iter()
@@ -238,6 +242,7 @@ impl Instance {
         let Some(&vr) = bad else {
             return Ok(());
         };
+        let table = self.unit.table();
         let output = table
             .find(ValueType::Real, vr as u32)
             .expect("outputs are variables");
@@ -263,10 +268,11 @@ impl Instance {
         )))
     }
 
-    fn variable(&self, value_type: ValueType, vr: u32) -> Result<&Variable, Failure> {
-        self.unit.table().find(value_type, vr).ok_or_else(|| {
+    /// The access of `vr`; the failure names the valid ones.
+    fn access(&self, value_type: ValueType, vr: u32) -> Result<Access, Failure> {
+        let Some(&access) = self.accesses[value_type as usize].get(vr as usize) else {
             let count = self.unit.table().count(value_type);
-            error(match count {
+            return Err(error(match count {
                 0 => format!(
                     "unknown {value_type:?} value reference {vr}: this FMU has no {value_type:?} variables"
                 ),
@@ -274,8 +280,17 @@ impl Instance {
                     "unknown {value_type:?} value reference {vr}: the valid ones are 0 to {}",
                     count - 1
                 ),
-            })
-        })
+            }));
+        };
+        Ok(access)
+    }
+
+    /// The variable behind a value reference whose access was found.
+    fn variable(&self, value_type: ValueType, vr: u32) -> &Variable {
+        self.unit
+            .table()
+            .find(value_type, vr)
+            .expect("every access is a variable's")
     }
 
     pub fn get<T>(
@@ -289,12 +304,13 @@ impl Instance {
             self.refresh_outputs()?;
         }
         for &vr in vrs {
-            let v = self.variable(value_type, vr)?;
+            let access = self.access(value_type, vr)?;
             // After an error the values may be what the failed computation left.
-            if value_type == ValueType::Real && !v.accepts(self.values.reals[vr as usize]) {
+            if value_type == ValueType::Real && !access.accepts(self.values.reals[vr as usize]) {
                 return Err(error(format!(
                     "'{}' = {} is not a number this FMU can report (it holds what a failed call left; fmi2Reset or fmi2SetFMUstate)",
-                    v.name, self.values.reals[vr as usize]
+                    self.variable(value_type, vr).name,
+                    self.values.reals[vr as usize]
                 )));
             }
         }
@@ -305,26 +321,27 @@ impl Instance {
     }
 
     /// Checks that every variable may be set now and every value is acceptable, then
-    /// sets them all (or none).
+    /// sets them all (or none). The outputs go stale only if a value changed.
     pub fn set<T: Copy + fmt::Debug>(
         &mut self,
         value_type: ValueType,
         vrs: &[u32],
         new: &[T],
-        write: fn(&mut Values, usize, T),
-        acceptable: fn(&Variable, T) -> bool,
+        write: fn(&mut Values, usize, T) -> bool,
+        acceptable: fn(&Access, T) -> bool,
     ) -> CallResult {
-        let mut parameter_changed = false;
+        let stepping = self.state == State::StepComplete;
+        let mut parameter_set = false;
         for (&vr, &value) in vrs.iter().zip(new) {
-            let v = self.variable(value_type, vr)?;
-            let settable = match (v.causality, v.variability) {
-                (Causality::Input, _) => true,
-                (Causality::Parameter, Variability::Tunable) => true,
-                (Causality::Parameter, _) => self.state != State::StepComplete,
-                _ => false,
+            let access = self.access(value_type, vr)?;
+            let settable = match access.settable {
+                Settable::Always => true,
+                Settable::BeforeStepping => !stepping,
+                Settable::Never => false,
             };
             if !settable {
-                let why = if v.causality == Causality::Parameter {
+                let v = self.variable(value_type, vr);
+                let why = if access.parameter {
                     "a fixed parameter cannot change after initialization"
                 } else {
                     "only inputs and parameters can be set"
@@ -334,19 +351,21 @@ impl Instance {
                     v.name
                 )));
             }
-            if !acceptable(v, value) {
+            if !acceptable(&access, value) {
+                let v = self.variable(value_type, vr);
                 return Err(error(format!(
                     "'{}' cannot be set to {value:?}: it must be a finite number{}",
                     v.name,
                     if v.infinity_allowed { " or INF" } else { "" }
                 )));
             }
-            parameter_changed |= v.causality == Causality::Parameter;
+            parameter_set |= access.parameter;
         }
         // A tunable parameter changed during the simulation must leave the unit valid.
-        let saved = (parameter_changed && self.state == State::StepComplete).then(|| self.values.clone());
+        let saved = (parameter_set && stepping).then(|| self.values.clone());
+        let mut changed = false;
         for (&vr, &value) in vrs.iter().zip(new) {
-            write(&mut self.values, vr as usize, value);
+            changed |= write(&mut self.values, vr as usize, value);
         }
         if let Some(saved) = saved
             && let Err(failure) = check_values(self.unit.as_ref(), &self.values)
@@ -354,7 +373,7 @@ impl Instance {
             self.values = saved;
             return Err(error(format!("parameter change refused: {}", failure.message)));
         }
-        self.outputs_stale = true;
+        self.outputs_stale |= changed;
         Ok(Status::Ok)
     }
 

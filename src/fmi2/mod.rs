@@ -22,7 +22,7 @@ use std::ffi::{CStr, c_char, c_int};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use types::*;
 
-use crate::fmus::variables::{ValueType, Variable};
+use crate::fmus::variables::{Access, ValueType};
 
 thread_local! {
     /// This thread is inside an FMI call, whose panic becomes fmi2Fatal and a log line.
@@ -255,7 +255,7 @@ pub extern "C" fn fmi2Reset(c: Component) -> Status {
 }
 
 macro_rules! getter_setter {
-    ($get:ident, $set:ident, $c_type:ty, $value_type:expr, $store:ident, $to_c:expr, $from_c:expr, $acceptable:expr) => {
+    ($get:ident, $set:ident, $c_type:ty, $value_type:expr, $store:ident, $to_c:expr, $from_c:expr, $same:expr, $acceptable:expr) => {
         /// # Safety
         /// FMI 2.0 calling conventions: `vr` and `value` hold `nvr` elements.
         #[unsafe(no_mangle)]
@@ -293,7 +293,10 @@ macro_rules! getter_setter {
                     $value_type,
                     vrs,
                     new,
-                    |v, k, x: $c_type| v.$store[k] = $from_c(x),
+                    |v, k, x: $c_type| {
+                        let x = $from_c(x);
+                        !$same(std::mem::replace(&mut v.$store[k], x), x)
+                    },
                     $acceptable,
                 )
             })
@@ -309,7 +312,9 @@ getter_setter!(
     reals,
     |x: f64| x,
     |x: f64| x,
-    |v: &Variable, x: f64| v.accepts(x)
+    // Bit for bit: -0 and +0 can lead to different outputs (atan2).
+    |a: f64, b: f64| a.to_bits() == b.to_bits(),
+    |a: &Access, x: f64| a.accepts(x)
 );
 getter_setter!(
     fmi2GetInteger,
@@ -319,7 +324,8 @@ getter_setter!(
     integers,
     |x: i32| x,
     |x: c_int| x,
-    |_: &Variable, _| true
+    |a: i32, b: i32| a == b,
+    |_: &Access, _| true
 );
 getter_setter!(
     fmi2GetBoolean,
@@ -329,7 +335,8 @@ getter_setter!(
     booleans,
     |x: bool| x as Boolean,
     |x: Boolean| x != FALSE,
-    |_: &Variable, _| true
+    |a: bool, b: bool| a == b,
+    |_: &Access, _| true
 );
 
 /// # Safety

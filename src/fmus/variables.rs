@@ -75,7 +75,51 @@ impl Variable {
 
     /// Whether `x` is a value this Real may hold.
     pub fn accepts(&self, x: f64) -> bool {
-        x.is_finite() || (self.infinity_allowed && x == f64::INFINITY)
+        real_accepts(x, self.infinity_allowed)
+    }
+}
+
+fn real_accepts(x: f64, infinity_allowed: bool) -> bool {
+    x.is_finite() || (infinity_allowed && x == f64::INFINITY)
+}
+
+/// When fmi2Set* may change a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Settable {
+    /// Inputs and tunable parameters.
+    Always,
+    /// Fixed parameters: until initialization ends.
+    BeforeStepping,
+    /// Outputs and locals.
+    Never,
+}
+
+/// What fmi2Set* and fmi2Get* check of one variable, in a few bytes: the compact
+/// copy of its causality, variability and domain that the hot path reads.
+#[derive(Clone, Copy, Debug)]
+pub struct Access {
+    pub settable: Settable,
+    pub parameter: bool,
+    infinity_allowed: bool,
+}
+
+impl Access {
+    pub fn of(v: &Variable) -> Access {
+        let settable = match (v.causality, v.variability) {
+            (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => Settable::Always,
+            (Causality::Parameter, _) => Settable::BeforeStepping,
+            _ => Settable::Never,
+        };
+        Access {
+            settable,
+            parameter: v.causality == Causality::Parameter,
+            infinity_allowed: v.infinity_allowed,
+        }
+    }
+
+    /// [`Variable::accepts`].
+    pub fn accepts(&self, x: f64) -> bool {
+        real_accepts(x, self.infinity_allowed)
     }
 }
 
@@ -186,6 +230,14 @@ impl VariableTable {
 
     pub fn count(&self, value_type: ValueType) -> usize {
         self.index[value_type as usize].len()
+    }
+
+    /// The [`Access`] of every variable of this type, indexed by value reference.
+    pub fn accesses(&self, value_type: ValueType) -> Vec<Access> {
+        self.index[value_type as usize]
+            .iter()
+            .map(|&k| Access::of(&self.variables[k]))
+            .collect()
     }
 
     /// The variable of this type with value reference `vr`.
