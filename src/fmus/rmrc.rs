@@ -7,7 +7,7 @@ use crate::kinematics::{TaskKinematics, TaskSpace, wrap_angle};
 use crate::loop_parameters::LoopParameters;
 use crate::model::{JointKind, Robot};
 use crate::workspace::Workspace;
-use nalgebra::{DVector, Matrix6, Vector6};
+use nalgebra::{DMatrix, DVector, Matrix6, Vector6};
 use std::ops::Range;
 
 /// Below this ratio det(J J^T) / prod(diag(J J^T)) (1 for orthogonal rows) the arm
@@ -31,6 +31,7 @@ pub struct Rmrc {
     task: TaskKinematics,
     /// p = k0 (q_rest - q).
     rest_motion: DVector<f64>,
+    linearization: Linearization,
     q: Range<usize>,
     xd: Range<usize>,
     xd_dot: Range<usize>,
@@ -162,6 +163,7 @@ impl Rmrc {
         Rmrc {
             table: t,
             rest_motion: DVector::zeros(n),
+            linearization: Linearization::new(n),
             robot,
             ws,
             task,
@@ -177,6 +179,174 @@ impl Rmrc {
             damping,
             singular: singular.start,
         }
+    }
+
+    /// Evaluates x(q) and J(q) into `self.task` and factors J J^T + damping^2 I.
+    fn linearize(&mut self, q: &[f64], damping: f64) {
+        let rpy = self.task.compute_at_rest(&self.robot, &mut self.ws, q);
+        if rpy.is_err() {
+            // Angular velocity in place of the undefined roll-pitch-yaw rates.
+            self.task
+                .jacobian
+                .rows_mut(3, 3)
+                .copy_from(&self.ws.jacobian.fixed_rows::<3>(3));
+        }
+        self.linearization
+            .factor(&self.task.jacobian, q, damping, rpy.is_err());
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Singularity {
+    RollPitchYaw,
+    Kinematic,
+}
+
+/// What the law derives from q and the damping alone, kept while neither changes (a
+/// master that sets xd and xd_dot only costs no kinematics): the factors of
+/// A = J J^T + damping^2 I, A padded to 6 x 6 with the identity beyond the task's m rows.
+struct Linearization {
+    /// The columns of J, padded with zeros to 6 rows.
+    columns: Vec<Vector6<f64>>,
+    /// The q and damping the factors belong to; NaN, which no input can be, before the first.
+    q: Vec<f64>,
+    damping: f64,
+    /// None when even the damped A was not positive definite: vd is then p.
+    factors: Option<Ldlt>,
+    singularity: Option<Singularity>,
+}
+
+impl Linearization {
+    fn new(n: usize) -> Self {
+        Linearization {
+            columns: vec![Vector6::zeros(); n],
+            q: vec![f64::NAN; n],
+            damping: f64::NAN,
+            factors: None,
+            singularity: None,
+        }
+    }
+
+    /// Bit for bit, as the kinematics tell -0 from +0.
+    fn holds_at(&self, q: &[f64], damping: f64) -> bool {
+        self.damping.to_bits() == damping.to_bits()
+            && self.q.iter().zip(q).all(|(a, b)| a.to_bits() == b.to_bits())
+    }
+
+    /// Factors A for the m x n task Jacobian `jacobian` at q. If det(A) < SINGULAR_RATIO
+    /// prod(diag(A)) without damping, or A is not positive definite, A is damped by
+    /// SINGULAR_DAMPING mean(diag(J J^T)).
+    fn factor(&mut self, jacobian: &DMatrix<f64>, q: &[f64], damping: f64, rpy_singular: bool) {
+        let m = jacobian.nrows();
+        // The lower triangle of the sum of the columns' outer products.
+        let mut a = Matrix6::zeros();
+        for (padded, column) in self.columns.iter_mut().zip(jacobian.as_slice().chunks_exact(m)) {
+            padded.as_mut_slice()[..m].copy_from_slice(column);
+            for c in 0..6 {
+                for r in c..6 {
+                    a[(r, c)] += padded[r] * padded[c];
+                }
+            }
+        }
+        for r in m..6 {
+            a[(r, r)] = 1.0;
+        }
+        let diagonal_product: f64 = (0..m).map(|r| a[(r, r)]).product();
+        let mean_diagonal = (0..m).map(|r| a[(r, r)]).sum::<f64>() / m as f64;
+        let damping2 = damping * damping;
+        for r in 0..m {
+            a[(r, r)] += damping2;
+        }
+        let mut kinematic = false;
+        self.factors = match Ldlt::new(&a) {
+            Some(f) if damping2 > 0.0 || f.determinant() > SINGULAR_RATIO * diagonal_product => Some(f),
+            _ => {
+                kinematic = true;
+                for r in 0..m {
+                    a[(r, r)] += SINGULAR_DAMPING * mean_diagonal.max(f64::MIN_POSITIVE);
+                }
+                Ldlt::new(&a)
+            }
+        };
+        self.singularity = if rpy_singular {
+            Some(Singularity::RollPitchYaw)
+        } else {
+            kinematic.then_some(Singularity::Kinematic)
+        };
+        self.q.copy_from_slice(q);
+        self.damping = damping;
+    }
+
+    /// y = A^-1 b (0 without factors).
+    fn solve(&self, b: &Vector6<f64>) -> Vector6<f64> {
+        self.factors.as_ref().map_or(Vector6::zeros(), |f| f.solve(b))
+    }
+}
+
+/// A = L D L^T of a symmetric positive definite 6 x 6 matrix, L unit lower triangular:
+/// no square roots, and one division per pivot, so that the solve only multiplies.
+/// Fixed size, so the loops unroll.
+struct Ldlt {
+    /// L below the diagonal.
+    l: Matrix6<f64>,
+    pivots: Vector6<f64>,
+    inverse_pivots: Vector6<f64>,
+}
+
+impl Ldlt {
+    /// From the lower triangle of `a`; None unless every pivot is > 0.
+    fn new(a: &Matrix6<f64>) -> Option<Ldlt> {
+        let mut l = Matrix6::zeros();
+        let mut pivots = Vector6::zeros();
+        let mut inverse_pivots = Vector6::zeros();
+        // ld[k] = L[j, k] D[k] for the current row j.
+        for j in 0..6 {
+            let mut ld = [0.0; 6];
+            let mut pivot = a[(j, j)];
+            for k in 0..j {
+                ld[k] = l[(j, k)] * pivots[k];
+                pivot -= ld[k] * l[(j, k)];
+            }
+            if !(pivot > 0.0) {
+                return None;
+            }
+            pivots[j] = pivot;
+            inverse_pivots[j] = 1.0 / pivot;
+            for i in j + 1..6 {
+                let mut s = a[(i, j)];
+                for k in 0..j {
+                    s -= l[(i, k)] * ld[k];
+                }
+                l[(i, j)] = s * inverse_pivots[j];
+            }
+        }
+        Some(Ldlt {
+            l,
+            pivots,
+            inverse_pivots,
+        })
+    }
+
+    fn determinant(&self) -> f64 {
+        self.pivots.product()
+    }
+
+    /// A^-1 b: L z = b, then L^T y = D^-1 z.
+    fn solve(&self, b: &Vector6<f64>) -> Vector6<f64> {
+        let l = &self.l;
+        let mut y = *b;
+        for i in 0..6 {
+            for k in 0..i {
+                y[i] -= l[(i, k)] * y[k];
+            }
+        }
+        y.component_mul_assign(&self.inverse_pivots);
+        for i in (0..6).rev() {
+            for k in i + 1..6 {
+                y[i] -= l[(k, i)] * y[k];
+            }
+        }
+        y
     }
 }
 
@@ -207,17 +377,10 @@ impl Unit for Rmrc {
     }
 
     fn update_outputs(&mut self, v: &mut Values, _time: f64, log: &mut dyn Log) {
-        let (n, m) = (self.robot.dof(), self.task.space.dim());
-        let rpy = self
-            .task
-            .compute_at_rest(&self.robot, &mut self.ws, &v.reals[self.q.clone()]);
-        let mut singular = rpy.is_err();
-        if rpy.is_err() {
-            // Angular velocity in place of the undefined roll-pitch-yaw rates.
-            self.task
-                .jacobian
-                .rows_mut(3, 3)
-                .copy_from(&self.ws.jacobian.fixed_rows::<3>(3));
+        let m = self.task.space.dim();
+        let damping = v.reals[self.damping];
+        if !self.linearization.holds_at(&v.reals[self.q.clone()], damping) {
+            self.linearize(&v.reals[self.q.clone()], damping);
         }
         let mut command = Vector6::zeros();
         for j in 0..m {
@@ -232,63 +395,31 @@ impl Unit for Rmrc {
         }
         // p = k0 (q_rest - q), and command - J p, so that vd = p + J^+ (command - J p).
         let k0 = v.reals[self.null_space_gain];
-        for (i, joint) in self.robot.joints.iter().enumerate() {
+        let columns = &self.linearization.columns;
+        for ((i, joint), column) in self.robot.joints.iter().enumerate().zip(columns) {
             let mut offset = v.reals[self.q_rest.start + i] - v.reals[self.q.start + i];
             if joint.kind == JointKind::Continuous {
                 offset = wrap_angle(offset);
             }
             self.rest_motion[i] = k0 * offset;
+            command -= column * self.rest_motion[i];
         }
-        let jac = &self.task.jacobian;
-        // A = J J^T + damping^2 I in the leading m x m block, identity elsewhere, as a sum
-        // of the columns' outer products (J is stored by columns); command -= J p alongside.
-        let mut a = Matrix6::zeros();
-        for i in 0..n {
-            let mut column = Vector6::zeros();
-            column.rows_mut(0, m).copy_from(&jac.column(i));
-            a.ger(1.0, &column, &column, 1.0);
-            command.axpy(-self.rest_motion[i], &column, 1.0);
+        let y = self.linearization.solve(&command);
+        for (i, column) in columns.iter().enumerate() {
+            v.reals[self.vd.start + i] = self.rest_motion[i] + column.dot(&y);
         }
-        for r in m..6 {
-            a[(r, r)] = 1.0;
-        }
-        let diagonal_product: f64 = (0..m).map(|r| a[(r, r)]).product();
-        let mean_diagonal = (0..m).map(|r| a[(r, r)]).sum::<f64>() / m as f64;
-        let damping2 = v.reals[self.damping].powi(2);
-        for r in 0..m {
-            a[(r, r)] += damping2;
-        }
-        // det(J J^T) is the square of the product of the Cholesky diagonal.
-        let well_conditioned = |c: &nalgebra::Cholesky<f64, nalgebra::U6>| {
-            let det: f64 = c.l_dirty().diagonal().iter().map(|d| d * d).product();
-            det > SINGULAR_RATIO * diagonal_product
-        };
-        let y = match a.cholesky() {
-            Some(c) if damping2 > 0.0 || well_conditioned(&c) => c.solve(&command),
-            _ => {
-                singular = true;
-                for r in 0..m {
-                    a[(r, r)] += SINGULAR_DAMPING * mean_diagonal.max(f64::MIN_POSITIVE);
-                }
-                a.cholesky().map_or(Vector6::zeros(), |c| c.solve(&command))
-            }
-        };
-        for i in 0..n {
-            v.reals[self.vd.start + i] =
-                self.rest_motion[i] + (0..m).map(|r| jac[(r, i)] * y[r]).sum::<f64>();
-        }
-        if singular && !v.booleans[self.singular] {
+        let singular = self.linearization.singularity;
+        if singular.is_some() && !v.booleans[self.singular] {
             log.warning(format_args!(
                 "near a {} singularity at q = {:?}: vd uses a damped inverse and stays bounded",
-                if rpy.is_err() {
-                    "roll-pitch-yaw"
-                } else {
-                    "kinematic"
+                match singular {
+                    Some(Singularity::RollPitchYaw) => "roll-pitch-yaw",
+                    _ => "kinematic",
                 },
                 &v.reals[self.q.clone()]
             ));
         }
-        v.booleans[self.singular] = singular;
+        v.booleans[self.singular] = singular.is_some();
     }
 
     /// The law has no state and does not depend on time: the outputs the FMI layer

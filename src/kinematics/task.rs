@@ -181,7 +181,8 @@ impl TaskKinematics {
     }
 
     /// Evaluates x(q) and J(q) at rest: dJ/dt qd = 0 for qd = 0, without the velocity
-    /// products (Rmrc and the inverse kinematics need no more).
+    /// products (Rmrc and the inverse kinematics need no more). Column i of J is the
+    /// task rows of the geometric column i, its angular part mapped by E(rpy)^-1.
     pub fn compute_at_rest(
         &mut self,
         robot: &Robot,
@@ -191,26 +192,36 @@ impl TaskKinematics {
         jacobian(robot, ws, q);
         let tip = ws.tip_placement;
         self.drift.fill(0.0);
-        for (r, &k) in self.space.position_rows().iter().enumerate() {
+        let rows = self.space.position_rows();
+        for (r, &k) in rows.iter().enumerate() {
             self.x[r] = tip.translation[k];
-            self.jacobian.row_mut(r).copy_from(&ws.jacobian.row(k));
         }
+        let geometric = &ws.jacobian;
+        let columns = self.jacobian.column_iter_mut().zip(geometric.column_iter());
         if self.space != TaskSpace::Pose {
+            for (mut task, geometric) in columns {
+                for (r, &k) in rows.iter().enumerate() {
+                    task[r] = geometric[k];
+                }
+            }
             return Ok(());
         }
-        let rpy = roll_pitch_yaw(&tip.rotation);
+        let (rpy, [sp, cp, sy, cy]) = roll_pitch_yaw(&tip.rotation);
         self.x.fixed_rows_mut::<3>(3).copy_from(&rpy);
-        let (sp, cp) = rpy[1].sin_cos();
-        if cp.abs() < RPY_SINGULAR_COS {
+        let singular = cp.abs() < RPY_SINGULAR_COS;
+        // At the singularity only the position rows are defined.
+        let e_inv = (!singular).then(|| rpy_rate_map(sp, cp, sy, cy));
+        for (mut task, geometric) in columns {
+            task.fixed_rows_mut::<3>(0)
+                .copy_from(&geometric.fixed_rows::<3>(0));
+            if let Some(e_inv) = &e_inv {
+                task.fixed_rows_mut::<3>(3)
+                    .copy_from(&(e_inv * geometric.fixed_rows::<3>(3)));
+            }
+        }
+        if singular {
             return Err(RpySingularity { pitch: rpy[1] });
         }
-        let (sy, cy) = rpy[2].sin_cos();
-        self.jacobian.rows_mut(3, 3).gemm(
-            1.0,
-            &rpy_rate_map(sp, cp, sy, cy),
-            &ws.jacobian.fixed_rows::<3>(3),
-            0.0,
-        );
         Ok(())
     }
 }
@@ -222,8 +233,22 @@ fn rpy_rate_map(sp: f64, cp: f64, sy: f64, cy: f64) -> Matrix3<f64> {
     Matrix3::new(cy / cp, sy / cp, 0.0, -sy, cy, 0.0, cy * tp, sy * tp, 1.0)
 }
 
-/// (roll, pitch, yaw) with R = Rz(yaw) Ry(pitch) Rx(roll), pitch in [-pi/2, pi/2].
-pub fn roll_pitch_yaw(r: &Matrix3<f64>) -> Vector3<f64> {
-    let pitch = (-r[(2, 0)]).atan2((r[(0, 0)].powi(2) + r[(1, 0)].powi(2)).sqrt());
-    Vector3::new(r[(2, 1)].atan2(r[(2, 2)]), pitch, r[(1, 0)].atan2(r[(0, 0)]))
+/// (roll, pitch, yaw) with R = Rz(yaw) Ry(pitch) Rx(roll), pitch in [-pi/2, pi/2], and
+/// [sin, cos](pitch), [sin, cos](yaw) read off R without evaluating the sines: R e_x = (cp cy, cp sy, -sp). Where cp = 0 yaw is arbitrary
+/// and (sy, cy) = (0, 1).
+fn roll_pitch_yaw(r: &Matrix3<f64>) -> (Vector3<f64>, [f64; 4]) {
+    let (r00, r10, r20) = (r[(0, 0)], r[(1, 0)], r[(2, 0)]);
+    let horizontal = (r00 * r00 + r10 * r10).sqrt();
+    let length = (horizontal * horizontal + r20 * r20).sqrt();
+    let (sy, cy) = if horizontal > 0.0 {
+        (r10 / horizontal, r00 / horizontal)
+    } else {
+        (0.0, 1.0)
+    };
+    let rpy = Vector3::new(
+        r[(2, 1)].atan2(r[(2, 2)]),
+        (-r20).atan2(horizontal),
+        r10.atan2(r00),
+    );
+    (rpy, [-r20 / length, horizontal / length, sy, cy])
 }
