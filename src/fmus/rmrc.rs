@@ -7,7 +7,7 @@ use crate::kinematics::{TaskKinematics, TaskSpace, wrap_angle};
 use crate::loop_parameters::LoopParameters;
 use crate::model::{JointKind, Robot};
 use crate::workspace::Workspace;
-use nalgebra::{DMatrix, DVector, Matrix6, Vector6};
+use nalgebra::{DMatrix, DVector, Vector6};
 use std::ops::Range;
 
 /// Below this ratio det(J J^T) / prod(diag(J J^T)) (1 for orthogonal rows) the arm
@@ -211,8 +211,9 @@ struct Linearization {
     /// The q and damping the factors belong to; NaN, which no input can be, before the first.
     q: Vec<f64>,
     damping: f64,
-    /// None when even the damped A was not positive definite: vd is then p.
-    factors: Option<Ldlt>,
+    factors: Ldlt,
+    /// False when even the damped A was not positive definite: vd is then p.
+    factored: bool,
     singularity: Option<Singularity>,
 }
 
@@ -222,7 +223,8 @@ impl Linearization {
             columns: vec![Vector6::zeros(); n],
             q: vec![f64::NAN; n],
             damping: f64::NAN,
-            factors: None,
+            factors: Ldlt::default(),
+            factored: false,
             singularity: None,
         }
     }
@@ -239,35 +241,36 @@ impl Linearization {
     fn factor(&mut self, jacobian: &DMatrix<f64>, q: &[f64], damping: f64, rpy_singular: bool) {
         let m = jacobian.nrows();
         // The lower triangle of the sum of the columns' outer products.
-        let mut a = Matrix6::zeros();
+        let mut a = [[0.0; 6]; 6];
         for (padded, column) in self.columns.iter_mut().zip(jacobian.as_slice().chunks_exact(m)) {
-            padded.as_mut_slice()[..m].copy_from_slice(column);
+            // Six fixed steps rather than a copy of m, which would be a call to memcpy.
+            for r in 0..6 {
+                padded[r] = column.get(r).copied().unwrap_or(0.0);
+            }
             for c in 0..6 {
                 for r in c..6 {
-                    a[(r, c)] += padded[r] * padded[c];
+                    a[r][c] += padded[r] * padded[c];
                 }
             }
         }
         for r in m..6 {
-            a[(r, r)] = 1.0;
+            a[r][r] = 1.0;
         }
-        let diagonal_product: f64 = (0..m).map(|r| a[(r, r)]).product();
-        let mean_diagonal = (0..m).map(|r| a[(r, r)]).sum::<f64>() / m as f64;
+        let diagonal_product: f64 = (0..m).map(|r| a[r][r]).product();
+        let mean_diagonal = (0..m).map(|r| a[r][r]).sum::<f64>() / m as f64;
         let damping2 = damping * damping;
         for r in 0..m {
-            a[(r, r)] += damping2;
+            a[r][r] += damping2;
         }
-        let mut kinematic = false;
-        self.factors = match Ldlt::new(&a) {
-            Some(f) if damping2 > 0.0 || f.determinant() > SINGULAR_RATIO * diagonal_product => Some(f),
-            _ => {
-                kinematic = true;
-                for r in 0..m {
-                    a[(r, r)] += SINGULAR_DAMPING * mean_diagonal.max(f64::MIN_POSITIVE);
-                }
-                Ldlt::new(&a)
+        self.factored = self.factors.factor(&a);
+        let kinematic = !(self.factored
+            && (damping2 > 0.0 || self.factors.determinant() > SINGULAR_RATIO * diagonal_product));
+        if kinematic {
+            for r in 0..m {
+                a[r][r] += SINGULAR_DAMPING * mean_diagonal.max(f64::MIN_POSITIVE);
             }
-        };
+            self.factored = self.factors.factor(&a);
+        }
         self.singularity = if rpy_singular {
             Some(Singularity::RollPitchYaw)
         } else {
@@ -279,56 +282,59 @@ impl Linearization {
 
     /// y = A^-1 b (0 without factors).
     fn solve(&self, b: &Vector6<f64>) -> Vector6<f64> {
-        self.factors.as_ref().map_or(Vector6::zeros(), |f| f.solve(b))
+        if self.factored {
+            self.factors.solve(b)
+        } else {
+            Vector6::zeros()
+        }
     }
 }
 
 /// A = L D L^T of a symmetric positive definite 6 x 6 matrix, L unit lower triangular:
 /// no square roots, and one division per pivot, so that the solve only multiplies.
 /// Fixed size, so the loops unroll.
+#[derive(Default)]
 struct Ldlt {
-    /// L below the diagonal.
-    l: Matrix6<f64>,
-    pivots: Vector6<f64>,
-    inverse_pivots: Vector6<f64>,
+    /// L below the diagonal, by rows.
+    l: [[f64; 6]; 6],
+    pivots: [f64; 6],
+    inverse_pivots: [f64; 6],
 }
 
 impl Ldlt {
-    /// From the lower triangle of `a`; None unless every pivot is > 0.
-    fn new(a: &Matrix6<f64>) -> Option<Ldlt> {
-        let mut l = Matrix6::zeros();
-        let mut pivots = Vector6::zeros();
-        let mut inverse_pivots = Vector6::zeros();
-        // ld[k] = L[j, k] D[k] for the current row j.
+    /// Factors the lower triangle of `a` (by rows); false unless every pivot is > 0.
+    fn factor(&mut self, a: &[[f64; 6]; 6]) -> bool {
+        let Ldlt {
+            l,
+            pivots,
+            inverse_pivots,
+        } = self;
         for j in 0..6 {
+            // ld[k] = L[j, k] D[k].
             let mut ld = [0.0; 6];
-            let mut pivot = a[(j, j)];
+            let mut pivot = a[j][j];
             for k in 0..j {
-                ld[k] = l[(j, k)] * pivots[k];
-                pivot -= ld[k] * l[(j, k)];
+                ld[k] = l[j][k] * pivots[k];
+                pivot -= ld[k] * l[j][k];
             }
             if !(pivot > 0.0) {
-                return None;
+                return false;
             }
             pivots[j] = pivot;
             inverse_pivots[j] = 1.0 / pivot;
             for i in j + 1..6 {
-                let mut s = a[(i, j)];
+                let mut s = a[i][j];
                 for k in 0..j {
-                    s -= l[(i, k)] * ld[k];
+                    s -= l[i][k] * ld[k];
                 }
-                l[(i, j)] = s * inverse_pivots[j];
+                l[i][j] = s * inverse_pivots[j];
             }
         }
-        Some(Ldlt {
-            l,
-            pivots,
-            inverse_pivots,
-        })
+        true
     }
 
     fn determinant(&self) -> f64 {
-        self.pivots.product()
+        self.pivots.iter().product()
     }
 
     /// A^-1 b: L z = b, then L^T y = D^-1 z.
@@ -337,13 +343,15 @@ impl Ldlt {
         let mut y = *b;
         for i in 0..6 {
             for k in 0..i {
-                y[i] -= l[(i, k)] * y[k];
+                y[i] -= l[i][k] * y[k];
             }
         }
-        y.component_mul_assign(&self.inverse_pivots);
+        for i in 0..6 {
+            y[i] *= self.inverse_pivots[i];
+        }
         for i in (0..6).rev() {
             for k in i + 1..6 {
-                y[i] -= l[(k, i)] * y[k];
+                y[i] -= l[k][i] * y[k];
             }
         }
         y

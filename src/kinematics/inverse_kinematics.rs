@@ -59,6 +59,10 @@ impl std::error::Error for IkError {}
 
 /// An angle folded into (-pi, pi].
 pub fn wrap_angle(angle: f64) -> f64 {
+    // Most angles are in range already: exact, and no call to fmod.
+    if -PI < angle && angle <= PI {
+        return angle;
+    }
     let folded = (angle + PI).rem_euclid(TAU) - PI;
     if folded == -PI { PI } else { folded }
 }
