@@ -240,16 +240,17 @@ impl Linearization {
     /// SINGULAR_DAMPING mean(diag(J J^T)).
     fn factor(&mut self, jacobian: &DMatrix<f64>, q: &[f64], damping: f64, rpy_singular: bool) {
         let m = jacobian.nrows();
-        // The lower triangle of the sum of the columns' outer products.
+        // The sum of the columns' outer products, whole columns (which pack into SIMD
+        // lanes) rather than the triangle the factorization reads.
         let mut a = [[0.0; 6]; 6];
         for (padded, column) in self.columns.iter_mut().zip(jacobian.as_slice().chunks_exact(m)) {
             // Six fixed steps rather than a copy of m, which would be a call to memcpy.
             for r in 0..6 {
                 padded[r] = column.get(r).copied().unwrap_or(0.0);
             }
-            for c in 0..6 {
-                for r in c..6 {
-                    a[r][c] += padded[r] * padded[c];
+            for (c, a_column) in a.iter_mut().enumerate() {
+                for (a_rc, p_r) in a_column.iter_mut().zip(padded.iter()) {
+                    *a_rc += p_r * padded[c];
                 }
             }
         }
