@@ -303,7 +303,8 @@ struct Ldlt {
 }
 
 impl Ldlt {
-    /// Factors the lower triangle of `a` (by rows); false unless every pivot is > 0.
+    /// Factors the symmetric `a`, of which the lower triangle is read; false unless every
+    /// pivot is > 0.
     fn factor(&mut self, a: &[[f64; 6]; 6]) -> bool {
         let Ldlt {
             l,
@@ -318,7 +319,8 @@ impl Ldlt {
                 ld[k] = l[j][k] * pivots[k];
                 pivot -= ld[k] * l[j][k];
             }
-            if !(pivot > 0.0) {
+            // Also refuses a NaN pivot.
+            if pivot.is_nan() || pivot <= 0.0 {
                 return false;
             }
             pivots[j] = pivot;
@@ -441,5 +443,26 @@ impl Unit for Rmrc {
         _log: &mut dyn Log,
     ) -> Result<(), String> {
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Matrix6;
+
+    #[test]
+    fn ldlt_solves_what_cholesky_solves() {
+        // A = B B^T + I from a fixed, unstructured B: symmetric positive definite.
+        let b = Matrix6::from_fn(|i, j| ((3 * i + 7 * j) % 11) as f64 / 5.0 - 1.0);
+        let a = b * b.transpose() + Matrix6::identity();
+        let rhs = Vector6::new(1.0, -2.0, 0.5, 3.0, -1.5, 0.25);
+        let mut ldlt = Ldlt::default();
+        assert!(ldlt.factor(&std::array::from_fn(|i| std::array::from_fn(|j| a[(i, j)]))));
+        let expected = a.cholesky().unwrap().solve(&rhs);
+        assert!((ldlt.solve(&rhs) - expected).norm() < 1e-12 * expected.norm());
+        assert!((ldlt.determinant() - a.determinant()).abs() < 1e-9 * a.determinant());
+        // Not positive definite: refused.
+        assert!(!ldlt.factor(&std::array::from_fn(|i| std::array::from_fn(|j| -a[(i, j)]))));
     }
 }

@@ -234,8 +234,8 @@ fn rpy_rate_map(sp: f64, cp: f64, sy: f64, cy: f64) -> Matrix3<f64> {
 }
 
 /// (roll, pitch, yaw) with R = Rz(yaw) Ry(pitch) Rx(roll), pitch in [-pi/2, pi/2], and
-/// [sin, cos](pitch), [sin, cos](yaw) read off R without evaluating the sines: R e_x = (cp cy, cp sy, -sp). Where cp = 0 yaw is arbitrary
-/// and (sy, cy) = (0, 1).
+/// [sin, cos](pitch), [sin, cos](yaw) read off R without evaluating the sines:
+/// R e_x = (cp cy, cp sy, -sp). Where cp = 0 yaw is arbitrary and (sy, cy) = (0, 1).
 fn roll_pitch_yaw(r: &Matrix3<f64>) -> (Vector3<f64>, [f64; 4]) {
     let (r00, r10, r20) = (r[(0, 0)], r[(1, 0)], r[(2, 0)]);
     let horizontal = (r00 * r00 + r10 * r10).sqrt();
