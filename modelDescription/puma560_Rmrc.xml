@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="puma560_Rmrc" guid="{811fd7ae-cc01-69cd-1436-dbcfd79651ae}" description="Resolved motion rate controller: vd = J(q)^+ (xd_dot + K (xd - x)) + (I - J^+ J) k0 (q_rest - q) for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="puma560_Rmrc" guid="{27359166-0b63-20e4-429e-3f065e43606c}" description="Resolved motion rate controller: vd = J(q)^+ (xd_dot + K (xd - x)) + (I - J^+ J) k0 (q_rest - q) for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="puma560_Rmrc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" />
   <UnitDefinitions>
     <Unit name="1/s">
@@ -57,7 +57,7 @@
       <Real unit="rad" start="-2.927718379884137" />
     </ScalarVariable>
     <ScalarVariable name="xd[5]" valueReference="10" description="desired task coordinates, pitch" causality="input" variability="continuous">
-      <Real unit="rad" start="0.18778361256665604" />
+      <Real unit="rad" start="0.18778361256665607" />
     </ScalarVariable>
     <ScalarVariable name="xd[6]" valueReference="11" description="desired task coordinates, yaw" causality="input" variability="continuous">
       <Real unit="rad" start="2.901340104639983" />

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="puma560_Trajectory" guid="{d12f916f-6a86-512e-afa4-7c9dda343831}" description="Task-space trajectory source (xd, xd_dot, xd_ddot) for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="puma560_Trajectory" guid="{67301ce9-b99e-d2c7-48da-71cba794677b}" description="Task-space trajectory source (xd, xd_dot, xd_ddot) for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="puma560_Trajectory" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" />
   <UnitDefinitions>
     <Unit name="m">
@@ -102,7 +102,7 @@
       <Real unit="rad" start="-2.927718379884137" />
     </ScalarVariable>
     <ScalarVariable name="x0[5]" valueReference="22" description="constant pose, circle centre, or start of the move, pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.18778361256665604" />
+      <Real unit="rad" start="0.18778361256665607" />
     </ScalarVariable>
     <ScalarVariable name="x0[6]" valueReference="23" description="constant pose, circle centre, or start of the move, yaw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="2.901340104639983" />
@@ -120,7 +120,7 @@
       <Real unit="rad" start="-2.927718379884137" />
     </ScalarVariable>
     <ScalarVariable name="x1[5]" valueReference="28" description="end of the quintic move, pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.18778361256665604" />
+      <Real unit="rad" start="0.18778361256665607" />
     </ScalarVariable>
     <ScalarVariable name="x1[6]" valueReference="29" description="end of the quintic move, yaw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="2.901340104639983" />
