@@ -7,7 +7,7 @@ use crate::kinematics::{TaskKinematics, TaskSpace, wrap_angle};
 use crate::loop_parameters::LoopParameters;
 use crate::model::{JointKind, Robot};
 use crate::workspace::Workspace;
-use nalgebra::{DMatrix, DVector, Vector6};
+use nalgebra::{Cholesky, DMatrix, DVector, Matrix6, U6, Vector6};
 use std::ops::Range;
 
 /// Below this ratio det(J J^T) / prod(diag(J J^T)) (1 for orthogonal rows) the arm
@@ -211,9 +211,8 @@ struct Linearization {
     /// The q and damping the factors belong to; NaN, which no input can be, before the first.
     q: Vec<f64>,
     damping: f64,
-    factors: Ldlt,
-    /// False when even the damped A was not positive definite: vd is then p.
-    factored: bool,
+    /// None when even the damped A was not positive definite: vd is then p.
+    factors: Option<Cholesky<f64, U6>>,
     singularity: Option<Singularity>,
 }
 
@@ -223,8 +222,7 @@ impl Linearization {
             columns: vec![Vector6::zeros(); n],
             q: vec![f64::NAN; n],
             damping: f64::NAN,
-            factors: Ldlt::default(),
-            factored: false,
+            factors: None,
             singularity: None,
         }
     }
@@ -240,37 +238,33 @@ impl Linearization {
     /// SINGULAR_DAMPING mean(diag(J J^T)).
     fn factor(&mut self, jacobian: &DMatrix<f64>, q: &[f64], damping: f64, rpy_singular: bool) {
         let m = jacobian.nrows();
-        // The sum of the columns' outer products, whole columns (which pack into SIMD
-        // lanes) rather than the triangle the factorization reads.
-        let mut a = [[0.0; 6]; 6];
-        for (padded, column) in self.columns.iter_mut().zip(jacobian.as_slice().chunks_exact(m)) {
-            // Six fixed steps rather than a copy of m, which would be a call to memcpy.
-            for r in 0..6 {
-                padded[r] = column.get(r).copied().unwrap_or(0.0);
-            }
-            for (c, a_column) in a.iter_mut().enumerate() {
-                for (a_rc, p_r) in a_column.iter_mut().zip(padded.iter()) {
-                    *a_rc += p_r * padded[c];
-                }
-            }
+        // The sum of the columns' outer products, J being stored by columns.
+        let mut a = Matrix6::zeros();
+        for (padded, column) in self.columns.iter_mut().zip(jacobian.column_iter()) {
+            padded.rows_mut(0, m).copy_from(&column);
+            a.ger(1.0, padded, padded, 1.0);
         }
         for r in m..6 {
-            a[r][r] = 1.0;
+            a[(r, r)] = 1.0;
         }
-        let diagonal_product: f64 = (0..m).map(|r| a[r][r]).product();
-        let mean_diagonal = (0..m).map(|r| a[r][r]).sum::<f64>() / m as f64;
+        let diagonal_product: f64 = (0..m).map(|r| a[(r, r)]).product();
+        let mean_diagonal = (0..m).map(|r| a[(r, r)]).sum::<f64>() / m as f64;
         let damping2 = damping * damping;
         for r in 0..m {
-            a[r][r] += damping2;
+            a[(r, r)] += damping2;
         }
-        self.factored = self.factors.factor(&a);
-        let kinematic = !(self.factored
-            && (damping2 > 0.0 || self.factors.determinant() > SINGULAR_RATIO * diagonal_product));
+        // det(A) is the square of the product of the Cholesky diagonal.
+        let well_conditioned = |c: &Cholesky<f64, U6>| {
+            let det: f64 = c.l_dirty().diagonal().iter().map(|d| d * d).product();
+            det > SINGULAR_RATIO * diagonal_product
+        };
+        self.factors = a.cholesky();
+        let kinematic = !matches!(&self.factors, Some(c) if damping2 > 0.0 || well_conditioned(c));
         if kinematic {
             for r in 0..m {
-                a[r][r] += SINGULAR_DAMPING * mean_diagonal.max(f64::MIN_POSITIVE);
+                a[(r, r)] += SINGULAR_DAMPING * mean_diagonal.max(f64::MIN_POSITIVE);
             }
-            self.factored = self.factors.factor(&a);
+            self.factors = a.cholesky();
         }
         self.singularity = if rpy_singular {
             Some(Singularity::RollPitchYaw)
@@ -283,81 +277,7 @@ impl Linearization {
 
     /// y = A^-1 b (0 without factors).
     fn solve(&self, b: &Vector6<f64>) -> Vector6<f64> {
-        if self.factored {
-            self.factors.solve(b)
-        } else {
-            Vector6::zeros()
-        }
-    }
-}
-
-/// A = L D L^T of a symmetric positive definite 6 x 6 matrix, L unit lower triangular:
-/// no square roots, and one division per pivot, so that the solve only multiplies.
-/// Fixed size, so the loops unroll.
-#[derive(Default)]
-struct Ldlt {
-    /// L below the diagonal, by rows.
-    l: [[f64; 6]; 6],
-    pivots: [f64; 6],
-    inverse_pivots: [f64; 6],
-}
-
-impl Ldlt {
-    /// Factors the symmetric `a`, of which the lower triangle is read; false unless every
-    /// pivot is > 0.
-    fn factor(&mut self, a: &[[f64; 6]; 6]) -> bool {
-        let Ldlt {
-            l,
-            pivots,
-            inverse_pivots,
-        } = self;
-        for j in 0..6 {
-            // ld[k] = L[j, k] D[k].
-            let mut ld = [0.0; 6];
-            let mut pivot = a[j][j];
-            for k in 0..j {
-                ld[k] = l[j][k] * pivots[k];
-                pivot -= ld[k] * l[j][k];
-            }
-            // Also refuses a NaN pivot.
-            if pivot.is_nan() || pivot <= 0.0 {
-                return false;
-            }
-            pivots[j] = pivot;
-            inverse_pivots[j] = 1.0 / pivot;
-            for i in j + 1..6 {
-                let mut s = a[i][j];
-                for k in 0..j {
-                    s -= l[i][k] * ld[k];
-                }
-                l[i][j] = s * inverse_pivots[j];
-            }
-        }
-        true
-    }
-
-    fn determinant(&self) -> f64 {
-        self.pivots.iter().product()
-    }
-
-    /// A^-1 b: L z = b, then L^T y = D^-1 z.
-    fn solve(&self, b: &Vector6<f64>) -> Vector6<f64> {
-        let l = &self.l;
-        let mut y = *b;
-        for i in 0..6 {
-            for k in 0..i {
-                y[i] -= l[i][k] * y[k];
-            }
-        }
-        for i in 0..6 {
-            y[i] *= self.inverse_pivots[i];
-        }
-        for i in (0..6).rev() {
-            for k in i + 1..6 {
-                y[i] -= l[k][i] * y[k];
-            }
-        }
-        y
+        self.factors.as_ref().map_or(Vector6::zeros(), |c| c.solve(b))
     }
 }
 
@@ -443,26 +363,5 @@ impl Unit for Rmrc {
         _log: &mut dyn Log,
     ) -> Result<(), String> {
         Ok(())
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use nalgebra::Matrix6;
-
-    #[test]
-    fn ldlt_solves_what_cholesky_solves() {
-        // A = B B^T + I from a fixed, unstructured B: symmetric positive definite.
-        let b = Matrix6::from_fn(|i, j| ((3 * i + 7 * j) % 11) as f64 / 5.0 - 1.0);
-        let a = b * b.transpose() + Matrix6::identity();
-        let rhs = Vector6::new(1.0, -2.0, 0.5, 3.0, -1.5, 0.25);
-        let mut ldlt = Ldlt::default();
-        assert!(ldlt.factor(&std::array::from_fn(|i| std::array::from_fn(|j| a[(i, j)]))));
-        let expected = a.cholesky().unwrap().solve(&rhs);
-        assert!((ldlt.solve(&rhs) - expected).norm() < 1e-12 * expected.norm());
-        assert!((ldlt.determinant() - a.determinant()).abs() < 1e-9 * a.determinant());
-        // Not positive definite: refused.
-        assert!(!ldlt.factor(&std::array::from_fn(|i| std::array::from_fn(|j| -a[(i, j)]))));
     }
 }
