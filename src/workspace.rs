@@ -21,6 +21,8 @@ pub struct Workspace {
     pub velocities: Vec<Motion>,
     pub forces: Vec<Force>,
     pub composites: Vec<Inertia>,
+    /// CRBA's columns F_i = I^c_i S_i, in the frame its backward pass has reached.
+    pub(crate) composite_forces: Vec<Force>,
     pub(crate) articulated: Vec<Matrix6<f64>>,
     pub(crate) bias_forces: Vec<Vector6<f64>>,
     pub(crate) articulated_axes: Vec<Vector6<f64>>,
@@ -69,6 +71,7 @@ impl Workspace {
             velocities: vec![Motion::ZERO; n],
             forces: vec![Force::ZERO; n],
             composites: vec![Inertia::ZERO; n],
+            composite_forces: vec![Force::ZERO; n],
             articulated: vec![Matrix6::zeros(); n],
             bias_forces: vec![Vector6::zeros(); n],
             articulated_axes: vec![Vector6::zeros(); n],

@@ -14,7 +14,7 @@ pub use drive_file::{DriveFileError, drive_file_beside};
 pub use drive_train::{DEFAULT_COULOMB_WIDTH, DriveTrain, UrdfDrive};
 pub use error::{LoadError, ModelError};
 
-use crate::spatial::{Inertia, Transform, skew};
+use crate::spatial::{Inertia, Transform, Turn, skew};
 use nalgebra::{Matrix3, Vector3};
 
 /// Standard gravity, pointing down the root link's z axis.
@@ -87,6 +87,8 @@ pub struct Joint {
     axis_column: Option<usize>,
     /// The placement has no rotation (URDF rpy = 0 0 0), so it adds only its offset.
     placement_is_translation: bool,
+    /// The placement rotation when it is a turn about a coordinate axis (and not 1).
+    placement_turn: Option<Turn>,
 }
 
 impl Joint {
@@ -111,6 +113,8 @@ impl Joint {
             rotation_versine: placement.rotation * a * a,
             axis_column: (0..3).find(|&k| axis == Vector3::ith(k, 1.0)),
             placement_is_translation: placement.rotation == Matrix3::identity(),
+            placement_turn: Turn::from_rotation(&placement.rotation)
+                .filter(|_| placement.rotation != Matrix3::identity()),
         }
     }
 
@@ -150,6 +154,25 @@ impl Joint {
             Some(k) => rotation.column(k).into_owned(),
             None => rotation * self.axis,
         }
+    }
+
+    /// For a revolute joint about a coordinate axis whose placement rotation is 1 or a
+    /// coordinate turn: `transform(q)` as the turn by q, then the placement turn (None
+    /// for 1), then the placement translation.
+    #[inline]
+    pub(crate) fn turns(&self, q: f64) -> Option<(Turn, Option<Turn>)> {
+        let axis = self.axis_column.filter(|_| !self.kind.is_prismatic())?;
+        if !self.placement_is_translation && self.placement_turn.is_none() {
+            return None;
+        }
+        let (sin, cos) = q.sin_cos();
+        Some((Turn { axis, sin, cos }, self.placement_turn))
+    }
+
+    /// Some(k) when the axis is the joint frame's e_k.
+    #[inline]
+    pub(crate) fn axis_column(&self) -> Option<usize> {
+        self.axis_column
     }
 
     /// The joint frame in the previous joint's frame at joint position `q`.

@@ -89,6 +89,28 @@ impl Inertia {
         }
     }
 
+    /// The same inertia expressed in frame a, given it in frame b and `a_M_b` a pure
+    /// translation t: `transformed` without the rotation products.
+    #[inline]
+    pub fn translated(&self, t: &Vector3<f64>) -> Inertia {
+        let y = &self.first_moment;
+        let h = y + t * self.mass;
+        let diagonal = 2.0 * y.dot(t) + self.mass * t.dot(t);
+        let r = &self.rotational;
+        let entry = |i: usize, j: usize| r[(i, j)] - t[i] * h[j] - y[i] * t[j];
+        let (xx, yy, zz) = (
+            entry(0, 0) + diagonal,
+            entry(1, 1) + diagonal,
+            entry(2, 2) + diagonal,
+        );
+        let (xy, xz, yz) = (entry(0, 1), entry(0, 2), entry(1, 2));
+        Inertia {
+            mass: self.mass,
+            first_moment: h,
+            rotational: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
+        }
+    }
+
     /// The 6x6 matrix in (linear, angular) order: `[[m 1, -[h]], [[h], I]]`.
     pub fn to_matrix(&self) -> Matrix6<f64> {
         let h = skew(&self.first_moment);

@@ -3,10 +3,12 @@
 
 mod inertia;
 mod transform;
+mod turn;
 mod vector;
 
 pub use inertia::Inertia;
 pub use transform::Transform;
+pub use turn::Turn;
 pub use vector::{Force, Motion};
 
 use nalgebra::{Matrix3, Vector3};
