@@ -8,9 +8,9 @@ use nalgebra::{DMatrix, Vector3};
 /// symmetric, written to `ws.mass_matrix`, plus each joint's armature on the diagonal.
 ///
 /// One backward pass, no world placements: in frame i the composite is
-/// I^c_i = I_i + iX*_{i+1} I^c_{i+1} (carried by the joint transform i-1_M_i alone),
+/// I^c_i = I_i + i_M_{i+1} . I^c_{i+1}, carried by joint i+1's transform alone,
 /// F_i = I^c_i S_i, and M_ci = S_i . F_c for every c >= i, with the columns F_c
-/// carried frame by frame up the chain as forces. For a revolute joint about a
+/// carried frame by frame up the chain as forces (i_M_{i+1} . F_c). For a revolute joint about a
 /// coordinate axis e_k S_i is (0, e_k): F_i is column k of the rotational inertia
 /// with e_k x h, and S_i . F is entry k of the moment. Joint transforms whose
 /// rotations are turns about coordinate axes act on inertias and forces through
@@ -20,8 +20,17 @@ pub fn crba<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64]) -> &'w DMatrix<
     let n = robot.dof();
     let m = ws.mass_matrix.as_mut_slice();
     let forces = &mut ws.composite_forces[..n];
+    if n == 0 {
+        return &ws.mass_matrix;
+    }
     let mut composite = Inertia::ZERO;
-    for i in (0..n).rev() {
+    // After the loop, joint 1's transform 0_M_1.
+    let mut parent = ParentTransform::Turns {
+        motion: Turn::IDENTITY,
+        placement: None,
+        translation: Vector3::zeros(),
+    };
+    for i in (1..n).rev() {
         let joint = &robot.joints[i];
         composite += robot.bodies[i];
         forces[i] = subspace_force(joint, &composite);
@@ -31,12 +40,25 @@ pub fn crba<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64]) -> &'w DMatrix<
             *entry = subspace_component(joint, f);
         }
         column[i] += joint.drive.armature;
-        if i > 0 {
-            let parent = ParentTransform::of(joint, q[i]);
+        parent = ParentTransform::of(joint, q[i]);
+        if i > 1 {
             composite = parent.act_inertia(&composite);
-            for f in &mut forces[i..] {
-                *f = parent.act_force(f);
-            }
+            parent.act_forces(&mut forces[i..]);
+        }
+    }
+    // The root joint: rather than carry the composite and the columns into frame 0
+    // for one entry each, S_0 goes into frame 1 once and pairs with them there.
+    let root = &robot.joints[0];
+    let body = &robot.bodies[0];
+    let own = subspace_component(root, &subspace_force(root, body)) + root.drive.armature;
+    let column = &mut m[..n];
+    if n == 1 {
+        column[0] = own;
+    } else {
+        let s = parent.inverse_act_motion(&local_subspace(root));
+        column[0] = own + s.dot(&composite.mul_motion(&s));
+        for (entry, f) in column[1..].iter_mut().zip(&forces[1..]) {
+            *entry = s.dot(f);
         }
     }
     for j in 0..n {
@@ -130,22 +152,59 @@ impl ParentTransform {
         }
     }
 
+    /// A motion in frame i-1 expressed in frame i.
     #[inline]
-    fn act_force(&self, f: &Force) -> Force {
+    fn inverse_act_motion(&self, v: &Motion) -> Motion {
         match self {
             ParentTransform::Turns {
                 motion,
                 placement,
                 translation,
             } => {
-                let f = motion.rotate_force(f);
-                let f = placement.map_or(f, |p| p.rotate_force(&f));
-                Force {
-                    lin: f.lin,
-                    ang: f.ang + translation.cross(&f.lin),
+                let lin = v.lin - translation.cross(&v.ang);
+                let (lin, ang) = match placement {
+                    Some(p) => (p.inverse().rotate(&lin), p.inverse().rotate(&v.ang)),
+                    None => (lin, v.ang),
+                };
+                let back = motion.inverse();
+                Motion::new(back.rotate(&lin), back.rotate(&ang))
+            }
+            ParentTransform::General(x) => x.inverse().act_motion(v),
+        }
+    }
+
+    /// Carries every force of `forces`, the dispatch on the transform's kind hoisted
+    /// out of the loop.
+    #[inline]
+    fn act_forces(&self, forces: &mut [Force]) {
+        let shift = |t: &Vector3<f64>, f: Force| Force {
+            lin: f.lin,
+            ang: f.ang + t.cross(&f.lin),
+        };
+        match self {
+            ParentTransform::Turns {
+                motion,
+                placement: None,
+                translation,
+            } => {
+                for f in forces {
+                    *f = shift(translation, motion.rotate_force(f));
                 }
             }
-            ParentTransform::General(x) => x.act_force(f),
+            ParentTransform::Turns {
+                motion,
+                placement: Some(p),
+                translation,
+            } => {
+                for f in forces {
+                    *f = shift(translation, p.rotate_force(&motion.rotate_force(f)));
+                }
+            }
+            ParentTransform::General(x) => {
+                for f in forces {
+                    *f = x.act_force(f);
+                }
+            }
         }
     }
 }

@@ -12,6 +12,12 @@ pub struct Turn {
 }
 
 impl Turn {
+    pub const IDENTITY: Turn = Turn {
+        axis: 2,
+        sin: 0.0,
+        cos: 1.0,
+    };
+
     /// The rotation `rotation` as a turn about a coordinate axis, if it is one exactly
     /// (row and column k are e_k, the rest a 2-D rotation), e.g. a URDF rpy of
     /// multiples of pi/2 about one axis.
@@ -25,6 +31,15 @@ impl Turn {
             let (cos, sin) = (rotation[(i, i)], rotation[(j, i)]);
             (rotation[(j, j)] == cos && rotation[(i, j)] == -sin).then_some(Turn { axis, sin, cos })
         })
+    }
+
+    /// The turn back.
+    #[inline]
+    pub fn inverse(&self) -> Turn {
+        Turn {
+            sin: -self.sin,
+            ..*self
+        }
     }
 
     #[inline]
