@@ -34,12 +34,13 @@ pub fn crba<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64]) -> &'w DMatrix<
         let joint = &robot.joints[i];
         composite += robot.bodies[i];
         forces[i] = subspace_force(joint, &composite);
-        // The lower triangle, column i contiguous, mirrored at the end.
-        let column = &mut m[i * n..(i + 1) * n];
-        for (entry, f) in column[i..].iter_mut().zip(&forces[i..]) {
-            *entry = subspace_component(joint, f);
+        // Column i below the diagonal and row i right of it.
+        for (c, f) in forces.iter().enumerate().skip(i) {
+            let entry = subspace_component(joint, f);
+            m[i * n + c] = entry;
+            m[c * n + i] = entry;
         }
-        column[i] += joint.drive.armature;
+        m[i * n + i] += joint.drive.armature;
         parent = ParentTransform::of(joint, q[i]);
         if i > 1 {
             composite = parent.act_inertia(&composite);
@@ -51,19 +52,15 @@ pub fn crba<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64]) -> &'w DMatrix<
     let root = &robot.joints[0];
     let body = &robot.bodies[0];
     let own = subspace_component(root, &subspace_force(root, body)) + root.drive.armature;
-    let column = &mut m[..n];
     if n == 1 {
-        column[0] = own;
+        m[0] = own;
     } else {
         let s = parent.inverse_act_motion(&local_subspace(root));
-        column[0] = own + s.dot(&composite.mul_motion(&s));
-        for (entry, f) in column[1..].iter_mut().zip(&forces[1..]) {
-            *entry = s.dot(f);
-        }
-    }
-    for j in 0..n {
-        for i in j + 1..n {
-            m[i * n + j] = m[j * n + i];
+        m[0] = own + s.dot(&composite.mul_motion(&s));
+        for (c, f) in forces.iter().enumerate().skip(1) {
+            let entry = s.dot(f);
+            m[c] = entry;
+            m[c * n] = entry;
         }
     }
     &ws.mass_matrix
