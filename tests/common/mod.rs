@@ -21,6 +21,7 @@ pub fn robots() -> Vec<(&'static str, Robot)> {
         ("puma560", "robots/puma560.urdf", None),
         ("ur5", "robots/ur5.urdf", None),
         ("tree_arm", "tests/data/tree_arm.urdf", Some("tool")),
+        ("slider_arm", "tests/data/slider_arm.urdf", None),
     ]
     .into_iter()
     .map(|(name, path, tip)| (name, Robot::load(repo_path(path), tip).unwrap()))
