@@ -1,6 +1,8 @@
 //! Rigid-body dynamics M(q) qdd + C(q, qd) qd + g(q) = tau (Featherstone 2008,
-//! ch. 5-7), every algorithm in the world (root link) frame so that composite
-//! quantities add without frame changes (Pinocchio's WORLD convention).
+//! ch. 5-7). RNEA, ABA, the Coriolis matrix and gravity work in the world (root link)
+//! frame, so that composite quantities add without frame changes (Pinocchio's WORLD
+//! convention); CRBA works in the joint frames (Pinocchio's LOCAL), where joints about
+//! a coordinate axis make its products a few entries.
 
 mod aba;
 mod coriolis;
