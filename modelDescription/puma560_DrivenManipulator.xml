@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="puma560_DrivenManipulator" guid="{88a89791-fa19-8a1f-3d96-da852ed17958}" description="Manipulator with its joint velocity PI drive inside, integrated with the L-stable ROS2 method for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="puma560_DrivenManipulator" guid="{48846ecb-36c2-a7b8-f778-715d1a53dec5}" description="Manipulator with its joint velocity PI drive inside, integrated with the L-stable ROS2 method for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="puma560_DrivenManipulator" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" />
   <UnitDefinitions>
     <Unit name="N.m">
@@ -357,28 +357,28 @@
       <Real unit="rad" />
     </ScalarVariable>
     <ScalarVariable name="kp[1]" valueReference="92" description="proportional velocity gain kp (&gt; 0), joint_1" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m.s/rad" start="1161.4803090194052" />
+      <Real unit="N.m.s/rad" start="1161.4803090194055" />
     </ScalarVariable>
     <ScalarVariable name="kp[2]" valueReference="93" description="proportional velocity gain kp (&gt; 0), joint_2" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m.s/rad" start="1355.0766766422403" />
+      <Real unit="N.m.s/rad" start="1355.0766766422405" />
     </ScalarVariable>
     <ScalarVariable name="kp[3]" valueReference="94" description="proportional velocity gain kp (&gt; 0), joint_3" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m.s/rad" start="264.60883344848077" />
+      <Real unit="N.m.s/rad" start="264.6088334484807" />
     </ScalarVariable>
     <ScalarVariable name="kp[4]" valueReference="95" description="proportional velocity gain kp (&gt; 0), joint_4" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m.s/rad" start="54.126347991504275" />
+      <Real unit="N.m.s/rad" start="54.12634799150426" />
     </ScalarVariable>
     <ScalarVariable name="kp[5]" valueReference="96" description="proportional velocity gain kp (&gt; 0), joint_5" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m.s/rad" start="48.19120797442775" />
+      <Real unit="N.m.s/rad" start="48.19120797442771" />
     </ScalarVariable>
     <ScalarVariable name="kp[6]" valueReference="97" description="proportional velocity gain kp (&gt; 0), joint_6" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m.s/rad" start="54.457173213676626" />
+      <Real unit="N.m.s/rad" start="54.45717321367662" />
     </ScalarVariable>
     <ScalarVariable name="ki[1]" valueReference="98" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_1" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="64047.50849931459" />
+      <Real unit="N.m/rad" start="64047.508499314616" />
     </ScalarVariable>
     <ScalarVariable name="ki[2]" valueReference="99" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_2" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="74722.99296898097" />
+      <Real unit="N.m/rad" start="74722.992968981" />
     </ScalarVariable>
     <ScalarVariable name="ki[3]" valueReference="100" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_3" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m/rad" start="14591.3248616272" />
@@ -387,10 +387,10 @@
       <Real unit="N.m/rad" start="2984.6891988633884" />
     </ScalarVariable>
     <ScalarVariable name="ki[5]" valueReference="102" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_5" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="2657.4077738263495" />
+      <Real unit="N.m/rad" start="2657.407773826348" />
     </ScalarVariable>
     <ScalarVariable name="ki[6]" valueReference="103" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_6" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="3002.9318940381" />
+      <Real unit="N.m/rad" start="3002.9318940381004" />
     </ScalarVariable>
     <ScalarVariable name="gamma[1]" valueReference="104" description="high-gain part gamma (&gt;= 0), added to kp and alpha kp, joint_1" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m.s/rad" start="0" />
@@ -414,7 +414,7 @@
       <Real unit="rad" start="0" />
     </ScalarVariable>
     <ScalarVariable name="xi0[2]" valueReference="111" description="initial integral state (g(q0) / Ki holds the arm against gravity), joint_2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0004424439624278368" />
+      <Real unit="rad" start="0.00044244396242783664" />
     </ScalarVariable>
     <ScalarVariable name="xi0[3]" valueReference="112" description="initial integral state (g(q0) / Ki holds the arm against gravity), joint_3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.0005399621024259934" />
@@ -423,10 +423,10 @@
       <Real unit="rad" start="-0.0000011698521769333208" />
     </ScalarVariable>
     <ScalarVariable name="xi0[5]" valueReference="114" description="initial integral state (g(q0) / Ki holds the arm against gravity), joint_5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0000024627010135481505" />
+      <Real unit="rad" start="0.0000024627010135481518" />
     </ScalarVariable>
     <ScalarVariable name="xi0[6]" valueReference="115" description="initial integral state (g(q0) / Ki holds the arm against gravity), joint_6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="-0.0000000000000000000023107063858768923" />
+      <Real unit="rad" start="-0.000000000000000000002310706385876892" />
     </ScalarVariable>
     <ScalarVariable name="tolerance" valueReference="116" description="local error tolerance of an internal ROS2 step, relative to 1 + |y| (0: fixed steps of max_step)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0001" />

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="puma560_PiDrive" guid="{b47b54f0-ec19-4c10-0fc9-c7715791b15f}" description="Joint velocity PI drive: tau = (kp + gamma) v~ + (ki + alpha gamma) xi, alpha = ki/kp for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="puma560_PiDrive" guid="{7e5d04aa-af89-0d85-f281-7ef882892fd6}" description="Joint velocity PI drive: tau = (kp + gamma) v~ + (ki + alpha gamma) xi, alpha = ki/kp for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="puma560_PiDrive" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" />
   <UnitDefinitions>
     <Unit name="N.m">
@@ -117,28 +117,28 @@
       <Real unit="rad" />
     </ScalarVariable>
     <ScalarVariable name="kp[1]" valueReference="30" description="proportional velocity gain kp (&gt; 0), joint_1" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m.s/rad" start="1161.4803090194052" />
+      <Real unit="N.m.s/rad" start="1161.4803090194055" />
     </ScalarVariable>
     <ScalarVariable name="kp[2]" valueReference="31" description="proportional velocity gain kp (&gt; 0), joint_2" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m.s/rad" start="1355.0766766422403" />
+      <Real unit="N.m.s/rad" start="1355.0766766422405" />
     </ScalarVariable>
     <ScalarVariable name="kp[3]" valueReference="32" description="proportional velocity gain kp (&gt; 0), joint_3" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m.s/rad" start="264.60883344848077" />
+      <Real unit="N.m.s/rad" start="264.6088334484807" />
     </ScalarVariable>
     <ScalarVariable name="kp[4]" valueReference="33" description="proportional velocity gain kp (&gt; 0), joint_4" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m.s/rad" start="54.126347991504275" />
+      <Real unit="N.m.s/rad" start="54.12634799150426" />
     </ScalarVariable>
     <ScalarVariable name="kp[5]" valueReference="34" description="proportional velocity gain kp (&gt; 0), joint_5" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m.s/rad" start="48.19120797442775" />
+      <Real unit="N.m.s/rad" start="48.19120797442771" />
     </ScalarVariable>
     <ScalarVariable name="kp[6]" valueReference="35" description="proportional velocity gain kp (&gt; 0), joint_6" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m.s/rad" start="54.457173213676626" />
+      <Real unit="N.m.s/rad" start="54.45717321367662" />
     </ScalarVariable>
     <ScalarVariable name="ki[1]" valueReference="36" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_1" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="64047.50849931459" />
+      <Real unit="N.m/rad" start="64047.508499314616" />
     </ScalarVariable>
     <ScalarVariable name="ki[2]" valueReference="37" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_2" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="74722.99296898097" />
+      <Real unit="N.m/rad" start="74722.992968981" />
     </ScalarVariable>
     <ScalarVariable name="ki[3]" valueReference="38" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_3" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m/rad" start="14591.3248616272" />
@@ -147,10 +147,10 @@
       <Real unit="N.m/rad" start="2984.6891988633884" />
     </ScalarVariable>
     <ScalarVariable name="ki[5]" valueReference="40" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_5" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="2657.4077738263495" />
+      <Real unit="N.m/rad" start="2657.407773826348" />
     </ScalarVariable>
     <ScalarVariable name="ki[6]" valueReference="41" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_6" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="3002.9318940381" />
+      <Real unit="N.m/rad" start="3002.9318940381004" />
     </ScalarVariable>
     <ScalarVariable name="gamma[1]" valueReference="42" description="high-gain part gamma (&gt;= 0), added to kp and alpha kp, joint_1" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m.s/rad" start="0" />
@@ -174,7 +174,7 @@
       <Real unit="rad" start="0" />
     </ScalarVariable>
     <ScalarVariable name="xi0[2]" valueReference="49" description="initial integral state (g(q0) / Ki holds the arm against gravity), joint_2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0004424439624278368" />
+      <Real unit="rad" start="0.00044244396242783664" />
     </ScalarVariable>
     <ScalarVariable name="xi0[3]" valueReference="50" description="initial integral state (g(q0) / Ki holds the arm against gravity), joint_3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.0005399621024259934" />
@@ -183,10 +183,10 @@
       <Real unit="rad" start="-0.0000011698521769333208" />
     </ScalarVariable>
     <ScalarVariable name="xi0[5]" valueReference="52" description="initial integral state (g(q0) / Ki holds the arm against gravity), joint_5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0000024627010135481505" />
+      <Real unit="rad" start="0.0000024627010135481518" />
     </ScalarVariable>
     <ScalarVariable name="xi0[6]" valueReference="53" description="initial integral state (g(q0) / Ki holds the arm against gravity), joint_6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="-0.0000000000000000000023107063858768923" />
+      <Real unit="rad" start="-0.000000000000000000002310706385876892" />
     </ScalarVariable>
     <ScalarVariable name="limit_torque" valueReference="0" description="clip tau to +-tau_max with anti-windup" causality="parameter" variability="tunable" initial="exact">
       <Boolean start="false" />
