@@ -194,13 +194,15 @@ def test_an_algebraic_loop_is_named_and_broken_the_same_way_by_both_masters(robo
 
     system = with_algebraic_loop(exported("cicese_2dof", "planar-xz").systems["System"], tmp_path / "loop.ssp")
     csv = tmp_path / "loop.csv"
-    summary, process = simulate(robofmu, system, "--stop", 0.5, "--csv", csv)
+    # The miswired loop runs away (the arm leaves its limits within 0.1 s, and the plant's
+    # state stops being finite at about 0.44 s): 0.3 s is far enough to compare the masters.
+    summary, process = simulate(robofmu, system, "--stop", 0.3, "--csv", csv)
     expected = ("algebraic loop Rmrc.vd[1] -> PiDrive.vd[1], PiDrive.v_err[1] -> Rmrc.q[1]: "
                 "broken by a one-step delay on Rmrc -> PiDrive")
     assert summary["algebraic_loops"] == [expected]
     assert f"robofmu: warning: {expected}" in process.stderr
     assert summary["order"] == ["Trajectory", "PiDrive", "Rmrc", "Manipulator"]
-    python = cosim.run(system, stop=0.5)
+    python = cosim.run(system, stop=0.3)
     assert python.broken_loops == [expected]
     native = np.genfromtxt(csv, delimiter=",", names=True, deletechars="")
     for k, name in enumerate(python.columns):
