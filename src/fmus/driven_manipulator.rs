@@ -372,7 +372,7 @@ impl Unit for DrivenManipulator {
         self.plant.limit.watch(v, |v, i| self.demand(v, i), time, log);
         let tolerance = v.reals[self.tolerance];
         // ROS2 with the friction in W is L-stable: no friction limit on the substep.
-        let (fixed_count, fixed_dt) = self.plant.substeps(v, h, f64::INFINITY)?;
+        let (_, fixed_dt) = self.plant.substeps(v, h, f64::INFINITY)?;
         let max_step = v.reals[self.plant.max_step];
         let mut proposal = if tolerance > 0.0 {
             v.reals[self.next_substep].min(max_step)
@@ -398,7 +398,7 @@ impl Unit for DrivenManipulator {
         let mut next_start = None;
         while elapsed < h {
             attempts += 1;
-            if attempts > MAX_SUBSTEPS.max(fixed_count) {
+            if attempts > MAX_SUBSTEPS {
                 return Err(format!(
                     "a step of {h} s took more than {MAX_SUBSTEPS} internal steps at t = {}: loosen the tolerance ({tolerance:e}) or shorten the communication step",
                     time + elapsed

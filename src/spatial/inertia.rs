@@ -65,32 +65,34 @@ impl Inertia {
     /// The same inertia expressed in frame a, given `a_M_b` and this inertia in frame b.
     #[inline]
     pub fn transformed(&self, m: &Transform) -> Inertia {
-        let r = &m.rotation;
-        let t = &m.translation;
-        let y = r * self.first_moment;
-        let h = y + t * self.mass;
-        // R I R^T (symmetric: six entries) plus the parallel-axis shift by t written
-        // without the centre of mass: (2 y.t + m t.t) 1 - t h^T - y t^T.
+        self.rotated(&m.rotation).translated(&m.translation)
+    }
+
+    /// The same inertia in a frame rotated by `r` about the origin: (m, R h, R I R^T),
+    /// the symmetric product in six entries.
+    #[inline]
+    fn rotated(&self, r: &Matrix3<f64>) -> Inertia {
         let b = r * self.rotational;
-        let diagonal = 2.0 * y.dot(t) + self.mass * t.dot(t);
-        let entry = |i: usize, j: usize| {
-            b[(i, 0)] * r[(j, 0)] + b[(i, 1)] * r[(j, 1)] + b[(i, 2)] * r[(j, 2)] - t[i] * h[j] - y[i] * t[j]
-        };
-        let (xx, yy, zz) = (
-            entry(0, 0) + diagonal,
-            entry(1, 1) + diagonal,
-            entry(2, 2) + diagonal,
+        let entry =
+            |i: usize, j: usize| b[(i, 0)] * r[(j, 0)] + b[(i, 1)] * r[(j, 1)] + b[(i, 2)] * r[(j, 2)];
+        let (xx, yy, zz, xy, xz, yz) = (
+            entry(0, 0),
+            entry(1, 1),
+            entry(2, 2),
+            entry(0, 1),
+            entry(0, 2),
+            entry(1, 2),
         );
-        let (xy, xz, yz) = (entry(0, 1), entry(0, 2), entry(1, 2));
         Inertia {
             mass: self.mass,
-            first_moment: h,
+            first_moment: r * self.first_moment,
             rotational: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
         }
     }
 
     /// The same inertia expressed in frame a, given it in frame b and `a_M_b` a pure
-    /// translation t: `transformed` without the rotation products.
+    /// translation t: the parallel-axis shift written without the centre of mass,
+    /// I + (2 y.t + m t.t) 1 - t h^T - y t^T with y the first moment and h = y + m t.
     #[inline]
     pub fn translated(&self, t: &Vector3<f64>) -> Inertia {
         let y = &self.first_moment;
