@@ -82,7 +82,7 @@ pub fn evaluate(
             ramp,
         } => {
             let omega = TAU / period;
-            let (s, c) = (omega * elapsed).sin_cos();
+            let (s, c) = libm::sincos(omega * elapsed);
             let [rho, rho_dot, rho_ddot] = blend_in_time(elapsed, ramp).map(|x| x * radius);
             xd[a] += rho * c;
             xd[b] += rho * s;

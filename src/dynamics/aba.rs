@@ -2,7 +2,7 @@ use super::world_bodies;
 use crate::model::Robot;
 use crate::spatial::Motion;
 use crate::workspace::Workspace;
-use nalgebra::{DVector, Vector6};
+use nalgebra::{DVector, Matrix6, Vector6};
 
 /// Forward dynamics by the articulated-body algorithm (Featherstone 2008, table 7.1),
 /// qdd = M(q)^-1 (tau - C(q, qd) qd - g(q)), written to `ws.qdd`. In the world
@@ -32,23 +32,22 @@ pub fn aba<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64], qd: &[f64], tau:
         v += joint_velocity;
         bias_acceleration += v.cross(&joint_velocity);
         let inertia = &ws.inertias[i];
-        ws.articulated[i] = inertia.to_matrix();
+        inertia.write_matrix(&mut ws.articulated[i]);
         let bias = inertia.mul_motion(&bias_acceleration) + v.cross_force(&inertia.mul_motion(&v));
         ws.bias_forces[i] = bias.to_vector();
     }
     for i in (0..n).rev() {
         let s = ws.axes[i].to_vector();
-        let u_axis = ws.articulated[i] * s;
+        let (parents, rest) = ws.articulated.split_at_mut(i);
+        let articulated = &rest[0];
+        let u_axis = articulated * s;
         let d = s.dot(&u_axis) + robot.joints[i].drive.armature;
         let u = tau[i] - s.dot(&ws.bias_forces[i]);
         ws.articulated_axes[i] = u_axis;
         ws.axis_inertias[i] = d;
         ws.bias_torques[i] = u;
-        if i > 0 {
-            let (parents, children) = ws.articulated.split_at_mut(i);
-            let parent = &mut parents[i - 1];
-            *parent += children[0];
-            parent.ger(-1.0 / d, &u_axis, &u_axis, 1.0);
+        if let Some(parent) = parents.last_mut() {
+            add_reduced(parent, articulated, &u_axis, d);
             let bias = ws.bias_forces[i] + u_axis * (u / d);
             ws.bias_forces[i - 1] += bias;
         }
@@ -60,4 +59,15 @@ pub fn aba<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64], qd: &[f64], tau:
         ws.qdd[i] = qdd;
     }
     &ws.qdd
+}
+
+/// `parent += child - u u^T / d` in one pass over the entries.
+#[inline]
+fn add_reduced(parent: &mut Matrix6<f64>, child: &Matrix6<f64>, u: &Vector6<f64>, d: f64) {
+    let scaled = u * (1.0 / d);
+    for c in 0..6 {
+        for r in 0..6 {
+            parent[(r, c)] += child[(r, c)] - u[r] * scaled[c];
+        }
+    }
 }

@@ -1,6 +1,6 @@
 use super::world_bodies;
 use crate::model::Robot;
-use crate::spatial::{Force, Motion, skew};
+use crate::spatial::{Force, Motion};
 use crate::workspace::Workspace;
 use nalgebra::{DMatrix, Matrix3, Vector3};
 
@@ -38,7 +38,18 @@ pub fn coriolis_matrix<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64], qd: 
         sum_plus += h + f.lin;
         sum_minus += h - f.lin;
         momentum += f.ang;
-        let z = skew(&vj.ang) * body.rotational - skew(&vj.lin) * skew(&body.first_moment);
+        // z = [w] I - [l][y] with [l][y] = y l^T - (l . y) 1, by columns.
+        let (w, l, y) = (&vj.ang, &vj.lin, &body.first_moment);
+        let r = &body.rotational;
+        let mut z = Matrix3::from_columns(&[
+            w.cross(&r.column(0)),
+            w.cross(&r.column(1)),
+            w.cross(&r.column(2)),
+        ]) - y * l.transpose();
+        let along = l.dot(y);
+        for k in 0..3 {
+            z[(k, k)] += along;
+        }
         inertia_rate += z + z.transpose();
 
         ws.composites[j] = body;

@@ -241,8 +241,11 @@ impl Linearization {
         // The sum of the columns' outer products, J being stored by columns.
         let mut a = Matrix6::zeros();
         for (padded, column) in self.columns.iter_mut().zip(jacobian.column_iter()) {
-            padded.rows_mut(0, m).copy_from(&column);
-            a.ger(1.0, padded, padded, 1.0);
+            // Built in registers: reloading a column just stored entry by entry would
+            // stall on store forwarding.
+            let column = Vector6::from_fn(|r, _| if r < m { column[r] } else { 0.0 });
+            a.ger(1.0, &column, &column, 1.0);
+            *padded = column;
         }
         for r in m..6 {
             a[(r, r)] = 1.0;

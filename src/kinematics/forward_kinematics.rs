@@ -1,5 +1,5 @@
 use crate::model::Robot;
-use crate::spatial::{Motion, Transform};
+use crate::spatial::Transform;
 use crate::workspace::Workspace;
 
 /// Places every joint frame and the tip in the world (root link) frame:
@@ -21,13 +21,7 @@ pub fn forward_kinematics(robot: &Robot, ws: &mut Workspace, q: &[f64]) {
 /// (a unit twist about or along the joint axis), written to `ws.axes`.
 pub fn motion_subspaces(robot: &Robot, ws: &mut Workspace) {
     for (i, joint) in robot.joints.iter().enumerate() {
-        let m = &ws.placements[i];
-        let axis = joint.world_axis(&m.rotation);
-        ws.axes[i] = if joint.kind.is_prismatic() {
-            Motion::new(axis, nalgebra::Vector3::zeros())
-        } else {
-            Motion::new(m.translation.cross(&axis), axis)
-        };
+        ws.axes[i] = joint.world_motion_subspace(&ws.placements[i]);
     }
 }
 

@@ -157,8 +157,8 @@ impl TaskKinematics {
         if self.space != TaskSpace::Pose {
             return Ok(());
         }
-        let (sp, cp) = self.x[4].sin_cos();
-        let (sy, cy) = self.x[5].sin_cos();
+        let (sp, cp) = libm::sincos(self.x[4]);
+        let (sy, cy) = libm::sincos(self.x[5]);
         let tp = sp / cp;
         let e_inv = rpy_rate_map(sp, cp, sy, cy);
         let rpy_rate = e_inv * omega;
@@ -246,9 +246,9 @@ fn roll_pitch_yaw(r: &Matrix3<f64>) -> (Vector3<f64>, [f64; 4]) {
         (0.0, 1.0)
     };
     let rpy = Vector3::new(
-        r[(2, 1)].atan2(r[(2, 2)]),
-        (-r20).atan2(horizontal),
-        r10.atan2(r00),
+        libm::atan2(r[(2, 1)], r[(2, 2)]),
+        libm::atan2(-r20, horizontal),
+        libm::atan2(r10, r00),
     );
     (rpy, [-r20 / length, horizontal / length, sy, cy])
 }

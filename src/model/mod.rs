@@ -14,7 +14,7 @@ pub use drive_file::{DriveFileError, drive_file_beside};
 pub use drive_train::{DEFAULT_COULOMB_WIDTH, DriveTrain, UrdfDrive};
 pub use error::{LoadError, ModelError};
 
-use crate::spatial::{Inertia, Transform, Turn, skew};
+use crate::spatial::{Inertia, Motion, Transform, Turn, skew};
 use nalgebra::{Matrix3, Vector3};
 
 /// Standard gravity, pointing down the root link's z axis.
@@ -137,13 +137,27 @@ impl Joint {
         let Some(k) = axis_column else {
             return Transform::new(fixed, origin + self.world_axis(&fixed) * q);
         };
-        let (s, c) = q.sin_cos();
+        // libm's sincos (musl's, in Rust) inlines: a third cheaper than a call into the
+        // host's libm, and the same bits on every host.
+        let (s, c) = libm::sincos(q);
         let rotation = match k {
             0 => turn_columns::<1, 2>(&fixed, s, c),
             1 => turn_columns::<2, 0>(&fixed, s, c),
             _ => turn_columns::<0, 1>(&fixed, s, c),
         };
         Transform::new(rotation, origin)
+    }
+
+    /// The joint's motion subspace S in the world, given its world placement `m`: a unit
+    /// twist about the axis through m's origin, or along the axis.
+    #[inline]
+    pub fn world_motion_subspace(&self, m: &Transform) -> Motion {
+        let axis = self.world_axis(&m.rotation);
+        if self.kind.is_prismatic() {
+            Motion::new(axis, Vector3::zeros())
+        } else {
+            Motion::new(m.translation.cross(&axis), axis)
+        }
     }
 
     /// The joint axis in the world, given the world rotation of the joint frame (or,
@@ -165,7 +179,7 @@ impl Joint {
         if !self.placement_is_translation && self.placement_turn.is_none() {
             return None;
         }
-        let (sin, cos) = q.sin_cos();
+        let (sin, cos) = libm::sincos(q);
         Some((Turn { axis, sin, cos }, self.placement_turn))
     }
 
@@ -184,7 +198,7 @@ impl Joint {
                 self.placement.translation + self.placement.rotation * self.axis * q,
             ),
             JointKind::Revolute | JointKind::Continuous => {
-                let (s, c) = q.sin_cos();
+                let (s, c) = libm::sincos(q);
                 Transform::new(
                     self.placement.rotation + self.rotation_sin * s + self.rotation_versine * (1.0 - c),
                     self.placement.translation,

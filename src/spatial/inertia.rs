@@ -113,16 +113,16 @@ impl Inertia {
         }
     }
 
-    /// The 6x6 matrix in (linear, angular) order: `[[m 1, -[h]], [[h], I]]`.
-    pub fn to_matrix(&self) -> Matrix6<f64> {
+    /// Writes the 6x6 matrix in (linear, angular) order, `[[m 1, -[h]], [[h], I]]`, into
+    /// `out` (in place: a returned matrix would be copied).
+    #[inline]
+    pub fn write_matrix(&self, out: &mut Matrix6<f64>) {
         let h = skew(&self.first_moment);
-        let mut out = Matrix6::zeros();
         out.fixed_view_mut::<3, 3>(0, 0)
             .copy_from(&Matrix3::from_diagonal_element(self.mass));
         out.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-h));
         out.fixed_view_mut::<3, 3>(3, 0).copy_from(&h);
         out.fixed_view_mut::<3, 3>(3, 3).copy_from(&self.rotational);
-        out
     }
 }
 
