@@ -4,13 +4,14 @@ mod common;
 
 use common::fmu::{Unpacked, log_of, set_scalar_gains, vrs};
 use common::repo_path;
+use nalgebra::{DMatrix, DVector};
 use robofmu::Robot;
 use robofmu::Workspace;
 use robofmu::dynamics::gravity;
 use robofmu::fmi2::types::{FmuState, Status};
 use robofmu::fmi2::*;
 use robofmu::fmus::UnitKind;
-use robofmu::kinematics::TaskSpace;
+use robofmu::kinematics::{TaskKinematics, TaskSpace};
 use std::ffi::CString;
 
 fn cicese(unit: UnitKind, tag: &str) -> (Robot, Unpacked) {
@@ -284,4 +285,59 @@ fn divergence_is_reported_not_hidden() {
     );
     // In the error state, stepping is an illegal call, freeing is fine.
     assert_eq!(slave.step(1.0, 1e-3), Status::Error);
+}
+
+/// On a square arm (UR5, pose task) vd solves J vd = xd_dot + K (xd - x) exactly away from
+/// singularities; at a wrist singularity it is the damped least-squares solution, with
+/// damping 1e-4 mean(diag(J J^T)) and the null-space term, and the unit says so.
+#[test]
+fn rmrc_inverts_a_square_jacobian_and_damps_it_at_a_wrist_singularity() {
+    let text = std::fs::read_to_string(repo_path("robots/ur5.urdf")).unwrap();
+    let robot = Robot::from_urdf_str(&text, None).unwrap();
+    let fmu = Unpacked::export(&robot, &text, UnitKind::Rmrc, TaskSpace::Pose, "square");
+    let slave = fmu.instantiate("square");
+    slave.initialize(0.0);
+    let gains = slave.get_vec(&vrs(&fmu, "K", 6));
+    let k0 = slave.get_vec(&[fmu.vr("k0")])[0];
+    let q_rest = slave.get_vec(&vrs(&fmu, "q_rest", 6));
+    let mut task = TaskKinematics::new(TaskSpace::Pose, &robot);
+    let mut ws = Workspace::new(&robot);
+    let xd_dot = [0.05, -0.02, 0.03, 0.1, -0.1, 0.05];
+    // q5 = 0 lines up the axes of joints 4 and 6.
+    for (q, singular) in [
+        ([0.1, -1.0, 1.2, -0.4, 1.1, 0.3], false),
+        ([0.0, 0.8, -2.8, 0.2, 0.0, 0.3], true),
+    ] {
+        task.compute_at_rest(&robot, &mut ws, &q).unwrap();
+        let xd: Vec<f64> = task.x.iter().map(|x| x + 0.01).collect();
+        assert_eq!(slave.set(&vrs(&fmu, "q", 6), &q), Status::Ok);
+        assert_eq!(slave.set(&vrs(&fmu, "xd", 6), &xd), Status::Ok);
+        assert_eq!(slave.set(&vrs(&fmu, "xd_dot", 6), &xd_dot), Status::Ok);
+        let mut vd = [0.0; 6];
+        let status = slave.get(&vrs(&fmu, "vd", 6), &mut vd);
+        let vd = DVector::from_column_slice(&vd);
+        let command = DVector::from_fn(6, |j, _| xd_dot[j] + gains[j] * (xd[j] - task.x[j]));
+        let j = &task.jacobian;
+        if !singular {
+            assert_eq!(status, Status::Ok);
+            let residual = (j * &vd - &command).amax();
+            assert!(residual < 1e-13 * command.amax(), "J vd - command = {residual:e}");
+            continue;
+        }
+        assert_eq!(status, Status::Warning);
+        assert!(
+            log_of("square")
+                .iter()
+                .any(|(_, m)| m.contains("near a kinematic singularity")),
+            "{:?}",
+            log_of("square")
+        );
+        let normal = j * j.transpose();
+        let damping = 1e-4 * normal.trace() / 6.0;
+        let rest = DVector::from_fn(6, |i, _| k0 * (q_rest[i] - q[i]));
+        let damped = normal + DMatrix::identity(6, 6) * damping;
+        let expected = &rest + j.transpose() * damped.cholesky().unwrap().solve(&(&command - j * &rest));
+        let error = (&vd - &expected).amax() / expected.amax();
+        assert!(error < 1e-9, "vd = {vd:?}, damped least squares {expected:?}");
+    }
 }
