@@ -25,9 +25,10 @@ pub struct Workspace {
     pub(crate) composite_forces: Vec<Force>,
     pub(crate) articulated: Vec<Matrix6<f64>>,
     pub(crate) bias_forces: Vec<Vector6<f64>>,
-    pub(crate) articulated_axes: Vec<Vector6<f64>>,
     pub(crate) axis_inertias: Vec<f64>,
-    pub(crate) bias_torques: Vec<f64>,
+    /// ABA's U_i / D_i and u_i / D_i.
+    pub(crate) scaled_axes: Vec<Vector6<f64>>,
+    pub(crate) scaled_torques: Vec<f64>,
     /// Output of [`crate::dynamics::rnea`].
     pub tau: DVector<f64>,
     /// Output of [`crate::dynamics::aba`].
@@ -74,9 +75,9 @@ impl Workspace {
             composite_forces: vec![Force::ZERO; n],
             articulated: vec![Matrix6::zeros(); n],
             bias_forces: vec![Vector6::zeros(); n],
-            articulated_axes: vec![Vector6::zeros(); n],
             axis_inertias: vec![0.0; n],
-            bias_torques: vec![0.0; n],
+            scaled_axes: vec![Vector6::zeros(); n],
+            scaled_torques: vec![0.0; n],
             tau: DVector::zeros(n),
             qdd: DVector::zeros(n),
             mass_matrix: DMatrix::zeros(0, 0),

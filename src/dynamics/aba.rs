@@ -40,31 +40,49 @@ pub fn aba<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64], qd: &[f64], tau:
         let s = ws.axes[i].to_vector();
         let (parents, rest) = ws.articulated.split_at_mut(i);
         let articulated = &rest[0];
-        let u_axis = articulated * s;
-        let d = s.dot(&u_axis) + robot.joints[i].drive.armature;
-        let u = tau[i] - s.dot(&ws.bias_forces[i]);
-        ws.articulated_axes[i] = u_axis;
+        let u_axis = mul_axis(articulated, &s);
+        let d = dot(&s, &u_axis) + robot.joints[i].drive.armature;
+        let u = tau[i] - dot(&s, &ws.bias_forces[i]);
+        // The one division per joint, kept off the last pass's chain of dependences.
+        let inverse_d = 1.0 / d;
+        let scaled_axis = u_axis * inverse_d;
         ws.axis_inertias[i] = d;
-        ws.bias_torques[i] = u;
+        ws.scaled_axes[i] = scaled_axis;
+        ws.scaled_torques[i] = u * inverse_d;
         if let Some(parent) = parents.last_mut() {
-            add_reduced(parent, articulated, &u_axis, d);
-            let bias = ws.bias_forces[i] + u_axis * (u / d);
+            add_reduced(parent, articulated, &u_axis, &scaled_axis);
+            let bias = ws.bias_forces[i] + u_axis * ws.scaled_torques[i];
             ws.bias_forces[i - 1] += bias;
         }
     }
+    // qdd_i = (u_i - U_i . a_{i-1}) / D_i.
     let mut a = Vector6::zeros();
     for i in 0..n {
-        let qdd = (ws.bias_torques[i] - ws.articulated_axes[i].dot(&a)) / ws.axis_inertias[i];
+        let qdd = ws.scaled_torques[i] - dot(&ws.scaled_axes[i], &a);
         a += ws.axes[i].to_vector() * qdd;
         ws.qdd[i] = qdd;
     }
     &ws.qdd
 }
 
-/// `parent += child - u u^T / d` in one pass over the entries.
+// The backward and last passes are chains, each joint waiting on the one before: these
+// sum in halves, with shorter chains of additions than nalgebra's running sums.
+
+/// `a s` as the sum of its two 6 x 3 halves.
 #[inline]
-fn add_reduced(parent: &mut Matrix6<f64>, child: &Matrix6<f64>, u: &Vector6<f64>, d: f64) {
-    let scaled = u * (1.0 / d);
+fn mul_axis(a: &Matrix6<f64>, s: &Vector6<f64>) -> Vector6<f64> {
+    a.fixed_columns::<3>(0) * s.fixed_rows::<3>(0) + a.fixed_columns::<3>(3) * s.fixed_rows::<3>(3)
+}
+
+/// `u . v` as the sum of its two 3-vector halves.
+#[inline]
+fn dot(u: &Vector6<f64>, v: &Vector6<f64>) -> f64 {
+    u.fixed_rows::<3>(0).dot(&v.fixed_rows::<3>(0)) + u.fixed_rows::<3>(3).dot(&v.fixed_rows::<3>(3))
+}
+
+/// `parent += child - u scaled^T`, with scaled = u / d, in one pass over the entries.
+#[inline]
+fn add_reduced(parent: &mut Matrix6<f64>, child: &Matrix6<f64>, u: &Vector6<f64>, scaled: &Vector6<f64>) {
     for c in 0..6 {
         for r in 0..6 {
             parent[(r, c)] += child[(r, c)] - u[r] * scaled[c];
