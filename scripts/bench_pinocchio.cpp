@@ -1,10 +1,12 @@
 // Pinocchio C++ timings on the states robofmu's criterion bench writes
 // (target/bench/states_<name>.txt), so both sides time the same model and inputs.
 //
-// Usage: bench_pinocchio [--batches N] [--reps R] STATES_FILE...
+// Usage: bench_pinocchio [--batches N] [--reps R] [--only ALGORITHM,...] STATES_FILE...
 // Prints one line per (robot, algorithm): `<name>/<algorithm> <median ns per call>`,
 // where <name> comes from the file name states_<name>.txt. Diagnostics go to stderr.
 // crba and aba also print `_local` and `_world` lines, one per Pinocchio Convention.
+// --only times the named algorithms alone (rnea, crba, coriolis, gravity, aba, fk,
+// jacobian), so that a caller can pair each with its robofmu run.
 //
 // Each batch runs R passes over the states (64 * R calls); the reported figure is the
 // median over N batches, after one warm-up pass of N / 4 batches.
@@ -25,6 +27,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -182,7 +185,17 @@ namespace
   {
     int batches = 41;
     int reps = 200;
+    // Empty: every algorithm.
+    std::set<std::string> only;
+
+    bool times(const std::string & algorithm) const
+    {
+      return only.empty() || only.count(algorithm) > 0;
+    }
   };
+
+  const std::set<std::string> algorithms = {
+    "rnea", "crba", "coriolis", "gravity", "aba", "fk", "jacobian"};
 
   // Median over batches of ns per call. `call(state_index)` returns one number of the
   // output, summed into `checksum` so that no call can be optimised away.
@@ -247,38 +260,45 @@ namespace
       report(algorithm.c_str(), std::min(local_ns, world_ns));
     };
 
-    report("rnea", median_ns(t, ns, checksum, [&](std::size_t i) {
-             return pin::rnea(model, data, st[i].q, st[i].v, st[i].a)[i % n];
-           }));
+    if (t.times("rnea"))
+      report("rnea", median_ns(t, ns, checksum, [&](std::size_t i) {
+               return pin::rnea(model, data, st[i].q, st[i].v, st[i].a)[i % n];
+             }));
     // data.M holds the upper triangle only; (0, n-1) is always written.
-    report_fastest(
-      "crba", median_ns(t, ns, checksum, [&](std::size_t i) {
-        return pin::crba(model, data, st[i].q, pin::Convention::LOCAL)(0, n - 1);
-      }),
-      median_ns(t, ns, checksum, [&](std::size_t i) {
-        return pin::crba(model, data, st[i].q, pin::Convention::WORLD)(0, n - 1);
-      }));
-    report("coriolis", median_ns(t, ns, checksum, [&](std::size_t i) {
-             return pin::computeCoriolisMatrix(model, data, st[i].q, st[i].v)(i % n, n - 1);
-           }));
-    report("gravity", median_ns(t, ns, checksum, [&](std::size_t i) {
-             return pin::computeGeneralizedGravity(model, data, st[i].q)[i % n];
-           }));
-    report_fastest(
-      "aba", median_ns(t, ns, checksum, [&](std::size_t i) {
-        return pin::aba(model, data, st[i].q, st[i].v, st[i].tau, pin::Convention::LOCAL)[i % n];
-      }),
-      median_ns(t, ns, checksum, [&](std::size_t i) {
-        return pin::aba(model, data, st[i].q, st[i].v, st[i].tau, pin::Convention::WORLD)[i % n];
-      }));
-    report("fk", median_ns(t, ns, checksum, [&](std::size_t i) {
-             pin::forwardKinematics(model, data, st[i].q);
-             return pin::updateFramePlacement(model, data, tip).translation()[i % 3];
-           }));
-    report("jacobian", median_ns(t, ns, checksum, [&](std::size_t i) {
-             pin::computeFrameJacobian(model, data, st[i].q, tip, pin::LOCAL_WORLD_ALIGNED, J);
-             return J(i % 6, n - 1);
-           }));
+    if (t.times("crba"))
+      report_fastest(
+        "crba", median_ns(t, ns, checksum, [&](std::size_t i) {
+          return pin::crba(model, data, st[i].q, pin::Convention::LOCAL)(0, n - 1);
+        }),
+        median_ns(t, ns, checksum, [&](std::size_t i) {
+          return pin::crba(model, data, st[i].q, pin::Convention::WORLD)(0, n - 1);
+        }));
+    if (t.times("coriolis"))
+      report("coriolis", median_ns(t, ns, checksum, [&](std::size_t i) {
+               return pin::computeCoriolisMatrix(model, data, st[i].q, st[i].v)(i % n, n - 1);
+             }));
+    if (t.times("gravity"))
+      report("gravity", median_ns(t, ns, checksum, [&](std::size_t i) {
+               return pin::computeGeneralizedGravity(model, data, st[i].q)[i % n];
+             }));
+    if (t.times("aba"))
+      report_fastest(
+        "aba", median_ns(t, ns, checksum, [&](std::size_t i) {
+          return pin::aba(model, data, st[i].q, st[i].v, st[i].tau, pin::Convention::LOCAL)[i % n];
+        }),
+        median_ns(t, ns, checksum, [&](std::size_t i) {
+          return pin::aba(model, data, st[i].q, st[i].v, st[i].tau, pin::Convention::WORLD)[i % n];
+        }));
+    if (t.times("fk"))
+      report("fk", median_ns(t, ns, checksum, [&](std::size_t i) {
+               pin::forwardKinematics(model, data, st[i].q);
+               return pin::updateFramePlacement(model, data, tip).translation()[i % 3];
+             }));
+    if (t.times("jacobian"))
+      report("jacobian", median_ns(t, ns, checksum, [&](std::size_t i) {
+               pin::computeFrameJacobian(model, data, st[i].q, tip, pin::LOCAL_WORLD_ALIGNED, J);
+               return J(i % 6, n - 1);
+             }));
 
     std::fprintf(stderr, "%s: checksum %.17g\n", f.name.c_str(), checksum);
   }
@@ -307,9 +327,24 @@ int main(int argc, char ** argv)
         t.batches = positive_int("--batches", k + 1 < argc ? argv[++k] : nullptr);
       else if (arg == "--reps")
         t.reps = positive_int("--reps", k + 1 < argc ? argv[++k] : nullptr);
+      else if (arg == "--only")
+      {
+        if (k + 1 >= argc)
+          throw std::runtime_error("--only needs a comma-separated list of algorithms");
+        std::stringstream list(argv[++k]);
+        for (std::string name; std::getline(list, name, ',');)
+        {
+          if (!algorithms.count(name))
+            throw std::runtime_error(
+              "--only: unknown algorithm '" + name +
+              "' (rnea, crba, coriolis, gravity, aba, fk, jacobian)");
+          t.only.insert(name);
+        }
+      }
       else if (arg == "-h" || arg == "--help")
       {
-        std::printf("usage: %s [--batches N] [--reps R] STATES_FILE...\n", argv[0]);
+        std::printf(
+          "usage: %s [--batches N] [--reps R] [--only ALGORITHM,...] STATES_FILE...\n", argv[0]);
         return 0;
       }
       else
