@@ -45,13 +45,13 @@ pub fn aba<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64], qd: &[f64], tau:
         let u = tau[i] - dot(&s, &ws.bias_forces[i]);
         // The one division per joint, kept off the last pass's chain of dependences.
         let inverse_d = 1.0 / d;
-        let scaled_axis = u_axis * inverse_d;
+        let (scaled_axis, scaled_torque) = (u_axis * inverse_d, u * inverse_d);
         ws.axis_inertias[i] = d;
         ws.scaled_axes[i] = scaled_axis;
-        ws.scaled_torques[i] = u * inverse_d;
+        ws.scaled_torques[i] = scaled_torque;
         if let Some(parent) = parents.last_mut() {
             add_reduced(parent, articulated, &u_axis, &scaled_axis);
-            let bias = ws.bias_forces[i] + u_axis * ws.scaled_torques[i];
+            let bias = ws.bias_forces[i] + u_axis * scaled_torque;
             ws.bias_forces[i - 1] += bias;
         }
     }
