@@ -6,7 +6,8 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use robofmu::Robot;
 use robofmu::control::trajectory::Trajectory;
 use robofmu::kinematics::TaskSpace;
-use robofmu::tuning::{GainChoice, Sampling, Silent, TuneProblem, region_bounds, tune};
+use robofmu::progress::Silent;
+use robofmu::tuning::{GainChoice, Sampling, TuneProblem, region_bounds, tune};
 use std::hint::black_box;
 use std::time::Duration;
 

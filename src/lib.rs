@@ -6,6 +6,7 @@
 
 pub mod control;
 pub mod defaults;
+pub mod design;
 pub mod design_file;
 pub mod dynamics;
 pub mod export_settings;
@@ -13,8 +14,10 @@ pub mod fmi2;
 pub mod fmus;
 pub mod kinematics;
 pub mod loop_parameters;
+pub mod master;
 pub mod model;
 pub mod package;
+pub mod progress;
 mod serde_float;
 pub mod spatial;
 pub mod ssp;

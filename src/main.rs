@@ -1,14 +1,14 @@
 //! The `robofmu` command line.
 
 mod cli;
-mod master;
 
 use clap::error::ErrorKind;
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 #[global_allocator]
-static ALLOCATOR: master::allocation_count::CountingAllocator = master::allocation_count::CountingAllocator;
+static ALLOCATOR: robofmu::master::allocation_count::CountingAllocator =
+    robofmu::master::allocation_count::CountingAllocator;
 
 /// Operational-space control of industrial robots as FMI 2.0 Co-Simulation units,
 /// built from the robot's URDF.

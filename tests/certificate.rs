@@ -10,6 +10,7 @@ use rand::{RngExt, SeedableRng};
 use robofmu::control::trajectory::Trajectory;
 use robofmu::dynamics::coriolis_matrix;
 use robofmu::kinematics::{TaskKinematics, TaskSpace, jacobian_derivatives};
+use robofmu::progress::Silent;
 use robofmu::tuning::certificate::comparison::{
     comparison_solution, leading_minors, least_invariant_box, perron_pair, perron_settling_time,
     settling_time,
@@ -19,7 +20,7 @@ use robofmu::tuning::certificate::{
     CertificateProblem, ETA, GainPattern, IdealMotion, NullSpace, certificate_bounds, certify,
     gamma_for_target, threshold_gamma,
 };
-use robofmu::tuning::{Region, Sampling, Silent};
+use robofmu::tuning::{Region, Sampling};
 use robofmu::{Robot, Workspace};
 
 /// Enough for the identities tested here (the values themselves are not).

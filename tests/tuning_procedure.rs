@@ -9,9 +9,10 @@ use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 use robofmu::dynamics::{coriolis_matrix, crba, gravity};
 use robofmu::kinematics::TaskKinematics;
+use robofmu::progress::Silent;
 use robofmu::tuning::{
     Design, DesignError, GainChoice, GainRequest, Gains, PseudoInverseRateForm, RegionBounds, Sampling,
-    Silent, TuneError, TuneProblem, Tuned, design, search_gains, tune,
+    TuneError, TuneProblem, Tuned, design, search_gains, tune,
 };
 use robofmu::{Robot, Workspace};
 use tuning_cases::{Case, cicese, in_ball, puma, random_region_points, unit};

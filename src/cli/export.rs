@@ -1,20 +1,14 @@
 //! `robofmu export`: the co-simulation units of a robot as FMI 2.0 FMUs, and the
 //! closed loops they make as SSP systems.
 
-use super::{LoadedRobot, Numbers, RobotArgs, USAGE_ERROR, fail, parse_vector};
+use super::{Numbers, RobotArgs, USAGE_ERROR, fail, parse_vector, refuse};
 use robofmu::Robot;
-use robofmu::defaults::{LoopDefaults, PERIOD, StepLimits, loop_defaults};
-use robofmu::design_file::{DesignFile, DesignTarget, Guarantee};
-use robofmu::export_settings::{ExportSettings, identifier};
-use robofmu::fmus::{DEFAULT_STEP_SIZE, RK4_FRICTION_MARGIN, UnitKind, friction_substep};
+use robofmu::defaults::{PERIOD, StepLimits};
+use robofmu::design::{ExportPlan, ExportRequest, LoopSource, vector};
+use robofmu::fmus::{DEFAULT_STEP_SIZE, RK4_FRICTION_MARGIN};
 use robofmu::kinematics::TaskSpace;
-use robofmu::loop_parameters::LoopParameters;
-use robofmu::package::{
-    FmuArchive, PLATFORMS, PackagedUnit, Plant, PlatformLibrary, SystemSource, describe, export_system,
-    read_platform_binary, write_fmu,
-};
-use robofmu::workspace::Workspace;
-use std::path::PathBuf;
+use robofmu::package::{LibraryError, PlatformLibrary, linux_library, platform_library};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// Write the units <NAME>_Rmrc, _PiDrive, _Manipulator, _DrivenManipulator (the plant
@@ -74,84 +68,30 @@ pub struct ExportArgs {
     library: Option<PathBuf>,
 }
 
-/// The loop's parameters and where they came from.
-enum Source {
-    Defaults(Box<LoopDefaults>),
-    Design(Box<DesignFile>),
-}
-
 pub fn run(args: &ExportArgs) -> ExitCode {
-    let LoadedRobot {
-        robot,
-        urdf_text,
-        drives,
-    } = match args.robot.load_with_text() {
+    let loaded = match args.robot.load() {
         Ok(loaded) => loaded,
         Err(message) => return fail(message, 1),
     };
-    let task: TaskSpace = args.task.parse().expect("clap checked the task name");
-    if !(args.step > 0.0 && args.step.is_finite()) {
-        return fail(format!("--step {} must be a number > 0", args.step), USAGE_ERROR);
-    }
-    if let Some(stop) = args.stop
-        && !(stop > 0.0 && stop.is_finite())
-    {
-        return fail(format!("--stop {stop} must be a number > 0"), USAGE_ERROR);
-    }
-    let name = match &args.name {
-        Some(name) if *name != identifier(name) => {
-            return fail(
-                format!(
-                    "--name '{name}' is not a C identifier (letters, digits and _, not starting with a digit), which FMI needs for the modelIdentifier NAME_Rmrc; use --name {}",
-                    identifier(name)
-                ),
-                USAGE_ERROR,
-            );
-        }
-        Some(name) => name.clone(),
-        None => default_name(&robot.name, task),
+    let request = ExportRequest {
+        task: args.task.parse().expect("clap checked the task name"),
+        name: args.name.as_deref(),
+        q0: args.q0.as_ref().map(|q| &q.0[..]),
+        design: args.params.as_deref(),
+        step: args.step,
+        stop: args.stop,
     };
-    let target = DesignTarget::of(&robot, &urdf_text, task);
-    let source = match &args.params {
-        Some(path) => match read_design(path, &robot, task, &target) {
-            Ok(design) => Source::Design(Box::new(design)),
-            Err(message) => return fail(message, 1),
-        },
-        None => {
-            if let Some(q0) = &args.q0
-                && let Err(e) = robot.check_len("--q0", &q0.0)
-            {
-                return fail(e, USAGE_ERROR);
-            }
-            match loop_defaults(&robot, task, args.q0.as_ref().map(|q| &q.0[..]), args.step) {
-                Ok(defaults) => Source::Defaults(Box::new(defaults)),
-                Err(e) => return fail(format!("{}: {e}", robot.name), 1),
-            }
-        }
-    };
-    let (parameters, guarantee): (&LoopParameters, Option<Guarantee>) = match &source {
-        Source::Defaults(d) => (&d.parameters, None),
-        Source::Design(d) => (&d.parameters, d.guarantee.clone()),
+    let plan = match ExportPlan::new(&loaded, &request) {
+        Ok(plan) => plan,
+        Err(e) => return refuse(e),
     };
     let libraries = match platform_libraries(args.library.as_deref(), &args.binary) {
         Ok(libraries) => libraries,
         Err((message, code)) => return fail(message, code),
     };
-
-    println!("drive trains: {drives}");
-    print!("{}", describe_loop(&robot, task, &source, args.step));
-    let closed_loop = ClosedLoopExport {
-        robot: &robot,
-        urdf_text: &urdf_text,
-        task,
-        parameters,
-        guarantee,
-        name: &name,
-        step: args.step,
-        stop: args.stop.unwrap_or_else(|| default_stop_time(parameters)),
-        force: args.force,
-    };
-    match closed_loop.write(&libraries, &args.out) {
+    println!("drive trains: {}", loaded.drives);
+    print!("{}", describe_loop(&loaded.robot, &plan));
+    match plan.closed_loop(&loaded, args.force).write(&libraries, &args.out) {
         Ok(written) => {
             for line in written {
                 println!("{line}");
@@ -162,20 +102,11 @@ pub fn run(args: &ExportArgs) -> ExitCode {
     }
 }
 
-/// The robot's name as a C identifier, with the task when it is not the default pose: a
-/// pose and a position export of one robot go into one folder side by side.
-fn default_name(robot: &str, task: TaskSpace) -> String {
-    match task {
-        TaskSpace::Pose => identifier(robot),
-        _ => identifier(&format!("{robot}_{task}")),
-    }
-}
-
 /// The libraries every FMU carries: robofmu's linux64 library (`library`, or the one next
 /// to this program) unless `--binary linux64=FILE` replaces it, and each `--binary`, read
 /// and checked.
 fn platform_libraries(
-    library: Option<&std::path::Path>,
+    library: Option<&Path>,
     binaries: &[String],
 ) -> Result<Vec<PlatformLibrary>, (String, u8)> {
     let mut libraries: Vec<PlatformLibrary> = Vec::new();
@@ -186,194 +117,28 @@ fn platform_libraries(
                 USAGE_ERROR,
             )
         })?;
-        let &(platform, extension) = PLATFORMS.iter().find(|(p, _)| *p == platform).ok_or_else(|| {
-            let names: Vec<&str> = PLATFORMS.iter().map(|(p, _)| *p).collect();
-            (
-                format!(
-                    "--binary {given}: unknown platform '{platform}'; FMI 2.0's are {}",
-                    names.join(", ")
-                ),
-                USAGE_ERROR,
-            )
+        let library = platform_library(platform, Path::new(file)).map_err(|e| match e {
+            LibraryError::UnknownPlatform(message) => (format!("--binary {given}: {message}"), USAGE_ERROR),
+            LibraryError::Unusable(message) => (format!("--binary {given}: {message}"), 1),
         })?;
-        if libraries.iter().any(|l| l.platform == platform) {
+        if libraries.iter().any(|l| l.platform == library.platform) {
             return Err((
                 format!("--binary {given}: {platform} is given twice"),
                 USAGE_ERROR,
             ));
         }
-        let bytes =
-            std::fs::read(file).map_err(|e| (format!("--binary {given}: cannot read {file}: {e}"), 1))?;
-        let binary = read_platform_binary(platform, &bytes)
-            .map_err(|e| (format!("--binary {given}: {file} is {e}"), 1))?;
-        if !binary.missing.is_empty() {
-            return Err((
-                format!(
-                    "--binary {given}: {file} does not export {}",
-                    binary.missing.join(", ")
-                ),
-                1,
-            ));
-        }
-        libraries.push(PlatformLibrary {
-            platform,
-            extension,
-            bytes,
-        });
+        libraries.push(library);
     }
     if !libraries.iter().any(|l| l.platform == "linux64") {
-        let bytes = read_library(library).map_err(|e| (e, 1))?;
-        libraries.insert(
-            0,
-            PlatformLibrary {
-                platform: "linux64",
-                extension: "so",
-                bytes,
-            },
-        );
+        libraries.insert(0, linux_library(library).map_err(|e| (e, 1))?);
     }
     Ok(libraries)
 }
 
-/// The bytes of the robofmu shared library every FMU carries: `library`, or
-/// librobofmu.so next to this program.
-pub fn read_library(library: Option<&std::path::Path>) -> Result<Vec<u8>, String> {
-    let path = match library {
-        Some(path) => path.to_owned(),
-        None => std::env::current_exe()
-            .map_err(|e| format!("cannot locate this program to find librobofmu.so: {e}"))?
-            .with_file_name("librobofmu.so"),
-    };
-    std::fs::read(&path).map_err(|e| {
-        format!(
-            "cannot read the FMU library {}: {e}; build it with `cargo build --release` or pass --library",
-            path.display()
-        )
-    })
-}
-
-/// One closed loop to write: every unit's FMU and the two systems.
-pub struct ClosedLoopExport<'a> {
-    pub robot: &'a Robot,
-    pub urdf_text: &'a str,
-    pub task: TaskSpace,
-    pub parameters: &'a LoopParameters,
-    pub guarantee: Option<Guarantee>,
-    pub name: &'a str,
-    pub step: f64,
-    pub stop: f64,
-    /// Overwrite FMUs of another export with the same names.
-    pub force: bool,
-}
-
-impl ClosedLoopExport<'_> {
-    /// Writes the FMUs and systems into `out`; returns a line per file written. Unless
-    /// `force`, nothing is written when an FMU there holds another export.
-    pub fn write(&self, libraries: &[PlatformLibrary], out: &std::path::Path) -> Result<Vec<String>, String> {
-        let described = UnitKind::ALL
-            .into_iter()
-            .map(|unit| {
-                let settings = ExportSettings::new(
-                    unit,
-                    self.name,
-                    self.robot,
-                    self.urdf_text,
-                    self.task,
-                    self.parameters.clone(),
-                );
-                let description = describe(&settings, self.robot, self.urdf_text)?;
-                Ok((unit, settings, description))
-            })
-            .collect::<Result<Vec<_>, String>>()?;
-        if !self.force {
-            for (_, settings, description) in &described {
-                let path = out.join(format!("{}.fmu", settings.model_identifier()));
-                refuse_overwrite(&path, &description.guid)?;
-            }
-        }
-        let mut written = Vec::new();
-        let mut units = Vec::new();
-        for (unit, settings, description) in described {
-            let fmu = write_fmu(settings, description, self.urdf_text, libraries, out)?;
-            written.push(format!("{}  {}", fmu.path.display(), fmu.guid));
-            units.push(PackagedUnit {
-                unit,
-                path: fmu.path,
-                table: fmu.table,
-            });
-        }
-        let system = SystemSource {
-            name: self.name,
-            target: DesignTarget::of(self.robot, self.urdf_text, self.task),
-            guarantee: self.guarantee.clone(),
-            units: &units,
-            step_size: self.step,
-            stop_time: self.stop,
-        };
-        for plant in Plant::ALL {
-            written.push(export_system(&system, plant, out)?.display().to_string());
-        }
-        Ok(written)
-    }
-}
-
-/// Err when `path` holds an FMU other than the one with `guid` (a re-export of the same
-/// unit has the same GUID and is overwritten).
-fn refuse_overwrite(path: &std::path::Path, guid: &str) -> Result<(), String> {
-    if !path.exists() {
-        return Ok(());
-    }
-    let existing = FmuArchive::open(path)
-        .and_then(|fmu| fmu.model_description())
-        .map(|description| description.attribute("guid").unwrap_or_default().to_string());
-    match existing {
-        Ok(existing) if existing == guid => Ok(()),
-        Ok(existing) => Err(format!(
-            "{} exists and holds another export (GUID {existing}; this one is {guid}: another robot, chain, task or setting); export under another --name, or give --force to overwrite it",
-            path.display()
-        )),
-        Err(e) => Err(format!(
-            "{} exists and is not an FMU ({e}); move it away, or give --force to overwrite it",
-            path.display()
-        )),
-    }
-}
-
-/// A design for this robot, chain and task.
-fn read_design(
-    path: &std::path::Path,
-    robot: &Robot,
-    task: TaskSpace,
-    target: &DesignTarget,
-) -> Result<DesignFile, String> {
-    let at = |e: String| format!("{}: {e}", path.display());
-    let text = std::fs::read_to_string(path).map_err(|e| at(format!("cannot read: {e}")))?;
-    DesignFile::target_of(&text)
-        .and_then(|designed| designed.check_matches(target, "this export"))
-        .map_err(at)?;
-    DesignFile::from_json(&text, robot.dof(), task.dim()).map_err(at)
-}
-
-/// The ramp and two turns of a circle, the move and one second for a quintic, 4 s
-/// for a constant target.
-pub fn default_stop_time(parameters: &LoopParameters) -> f64 {
-    use robofmu::control::trajectory::Shape;
-    let t = &parameters.trajectory;
-    match t.shape {
-        Shape::Circle { period, ramp, .. } => t.t_start + ramp + 2.0 * period,
-        Shape::Quintic { duration } => t.t_start + duration + 1.0,
-        Shape::Constant => t.t_start + PERIOD,
-    }
-}
-
-fn vector(v: &[f64]) -> String {
-    let items: Vec<String> = v.iter().map(|x| format!("{x:.4}")).collect();
-    format!("[{}]", items.join(", "))
-}
-
 /// What the loop starts from and how it is tuned, for the user to read.
-fn describe_loop(robot: &Robot, task: TaskSpace, source: &Source, step: f64) -> String {
+fn describe_loop(robot: &Robot, plan: &ExportPlan) -> String {
     use std::fmt::Write;
+    let (task, step) = (plan.task, plan.step);
     let mut out = String::new();
     let _ = writeln!(
         out,
@@ -390,12 +155,9 @@ fn describe_loop(robot: &Robot, task: TaskSpace, source: &Source, step: f64) -> 
             robot.locked_joints.join(", ")
         );
     }
-    let parameters = match source {
-        Source::Defaults(d) => &d.parameters,
-        Source::Design(d) => &d.parameters,
-    };
+    let parameters = plan.source.parameters();
     let _ = writeln!(out, "q0 = {}", vector(&parameters.q0));
-    let substep = friction_substep(robot, &mut Workspace::new(robot), &parameters.q0);
+    let substep = plan.friction_substep;
     if substep < 1e-3 {
         let _ = writeln!(
             out,
@@ -405,8 +167,8 @@ fn describe_loop(robot: &Robot, task: TaskSpace, source: &Source, step: f64) -> 
         );
     }
     let _ = writeln!(out, "x0 = x(q0) = {}", vector(&parameters.trajectory.x0));
-    match source {
-        Source::Defaults(d) => {
+    match &plan.source {
+        LoopSource::Defaults(d) => {
             let _ = writeln!(
                 out,
                 "  {} (task Jacobian conditioning {:.3})",
@@ -431,7 +193,7 @@ fn describe_loop(robot: &Robot, task: TaskSpace, source: &Source, step: f64) -> 
                 drive.slowest_mode,
                 drive.task_gain
             );
-            print_step_limits(&mut out, &drive.step_limits, step);
+            print_step_limits(&mut out, &plan.step_limits, step);
             let turn_rate = std::f64::consts::TAU / PERIOD;
             if drive.slowest_mode < 10.0 * turn_rate {
                 let _ = writeln!(
@@ -441,15 +203,10 @@ fn describe_loop(robot: &Robot, task: TaskSpace, source: &Source, step: f64) -> 
                 );
             }
         }
-        Source::Design(design) => {
+        LoopSource::Design(design) => {
             let _ = writeln!(out, "design for {}", design.target);
-            let mut ws = Workspace::new(robot);
-            let kp_total: Vec<f64> = (0..robot.dof())
-                .map(|i| design.parameters.drive.totals(i).0)
-                .collect();
-            let limits = StepLimits::of(robot, &mut ws, std::slice::from_ref(&parameters.q0), &kp_total);
-            print_step_limits(&mut out, &limits, step);
-            if step >= limits.gauss_seidel {
+            print_step_limits(&mut out, &plan.step_limits, step);
+            if step >= plan.step_limits.gauss_seidel {
                 let _ = writeln!(
                     out,
                     "  warning: at h = {step} s the separate PiDrive + Manipulator pair is unstable with these gains; run the DrivenSystem, whose plant integrates the drive inside"

@@ -1,12 +1,10 @@
 //! `robofmu simulate`: runs an SSP system of FMI 2.0 Co-Simulation FMUs.
 
+use super::progress_bar::TerminalProgress;
 use super::{USAGE_ERROR, fail};
-use crate::master::{Extremes, Report, Request, Scheme, Tracking, plot, simulate};
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use robofmu::design_file::DesignFile;
-use serde_json::{Value, json};
-use std::io::IsTerminal;
-use std::path::{Path, PathBuf};
+use robofmu::design::read_design;
+use robofmu::master::{Extremes, Report, Request, Scheme, plot, simulate};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// Run a system (an .ssp, a folder with SystemStructure.ssd, or the .ssd) of FMI 2.0
@@ -62,20 +60,6 @@ pub struct SimulateArgs {
     json: bool,
 }
 
-fn read_design(path: &Path) -> Result<DesignFile, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-    // The sizes come from the design itself; the units check them against the FMUs.
-    let value: Value =
-        serde_json::from_str(&text).map_err(|e| format!("{}: not JSON: {e}", path.display()))?;
-    let count = |section: &str, base: &str| {
-        value[section].as_object().map_or(0, |s| {
-            s.keys().filter(|k| k.starts_with(&format!("{base}["))).count()
-        })
-    };
-    DesignFile::from_json(&text, count("Manipulator", "q0"), count("Rmrc", "K"))
-        .map_err(|e| format!("{}: {e}", path.display()))
-}
-
 pub fn run(args: &SimulateArgs) -> ExitCode {
     if args.record_every == 0 {
         return fail("--record-every must be at least 1", USAGE_ERROR);
@@ -87,16 +71,6 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
         },
         None => None,
     };
-    let interactive = std::io::stderr().is_terminal() && !args.json;
-    let bar = interactive.then(|| {
-        let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::stderr());
-        bar.set_style(
-            ProgressStyle::with_template("simulating [{bar:30}] {pos}/{len} steps ({elapsed}, {per_sec})")
-                .expect("the template is valid")
-                .progress_chars("=> "),
-        );
-        bar
-    });
     let request = Request {
         system: &args.system,
         scheme: if args.master == "jacobi" {
@@ -110,18 +84,14 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
         settings: &args.set,
         record_every: (args.csv.is_some() || args.plot.is_some()).then_some(args.record_every),
         settle: args.settle,
-        progress: bar.as_ref(),
     };
-    if let (Some(bar), Some(stop)) = (&bar, args.stop) {
-        bar.set_length((stop / args.step.unwrap_or(1e-3)) as u64);
-    }
-    let report = match simulate(&request) {
+    let mut progress = TerminalProgress::new();
+    let report = simulate(&request, &mut progress);
+    drop(progress);
+    let report = match report {
         Ok(report) => report,
         Err(message) => return fail(message, 1),
     };
-    if let Some(bar) = &bar {
-        bar.finish_and_clear();
-    }
     for message in &report.broken_loops {
         eprintln!("robofmu: warning: {message}");
     }
@@ -141,7 +111,7 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
         let title = format!(
             "{} ({}, h = {} s)",
             report.system,
-            scheme_name(report.scheme),
+            report.scheme.name(),
             report.step
         );
         let guarantee = report.tracking.as_ref().and_then(|t| t.guarantee.as_ref());
@@ -159,7 +129,7 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
         );
     }
     if args.json {
-        println!("{}", summary_json(&report));
+        println!("{}", report.to_json());
     } else {
         print!("{}", summary(&report));
     }
@@ -173,82 +143,16 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
     }
 }
 
-fn scheme_name(scheme: Scheme) -> &'static str {
-    match scheme {
-        Scheme::GaussSeidel => "Gauss-Seidel",
-        Scheme::Jacobi => "Jacobi",
-    }
-}
-
-fn rates(report: &Report) -> (f64, f64, f64) {
-    let s = &report.statistics;
-    let wall = s.loop_time.as_secs_f64();
-    let steps = s.points.saturating_sub(1) as f64;
-    let inside = if wall > 0.0 {
-        s.inside_fmus.as_secs_f64() / wall
-    } else {
-        0.0
-    };
-    (wall, if wall > 0.0 { steps / wall } else { 0.0 }, inside)
-}
-
-fn extremes_json(e: &Extremes) -> Value {
-    json!({"final": e.last, "max": e.max, "max_settled": e.max_settled})
-}
-
-fn tracking_json(t: &Tracking) -> Value {
-    json!({
-        "settled_from": t.settled_after,
-        "position_error": extremes_json(&t.position),
-        "orientation_error": t.orientation.as_ref().map(extremes_json),
-        "z": t.z.as_ref().map(extremes_json),
-        "torque_peak": t.torque_peak,
-        "guarantee": t.guarantee.as_ref().map(|g| json!({
-            "sigma": g.sigma, "c": g.c, "T_sublevel": g.settling_time_sublevel, "z0": g.z0,
-            "sigma_holds": t.z.as_ref().map(|z| z.max <= g.sigma),
-            "max_z_after_T": t.z_after_settling,
-            "c_holds": t.z_after_settling.map(|z| z <= g.c),
-        })),
-    })
-}
-
-fn summary_json(report: &Report) -> Value {
-    let (wall, rate, inside) = rates(report);
-    let s = &report.statistics;
-    json!({
-        "system": report.system,
-        "components": report.components,
-        "master": scheme_name(report.scheme),
-        "order": report.order,
-        "algebraic_loops": report.broken_loops,
-        "step": report.step,
-        "steps": report.steps,
-        "points": s.points,
-        "wall_seconds": wall,
-        "steps_per_second": rate,
-        "inside_fmus_share": inside,
-        "allocations_in_loop": s.allocations,
-        "warnings": s.warnings.iter().map(|w| json!({
-            "component": w.component, "call": w.call, "time": w.time, "count": w.count, "log": w.log,
-        })).collect::<Vec<_>>(),
-        "tracking": report.tracking.as_ref().map(tracking_json),
-        "guarantee_set_aside": report.guarantee_set_aside,
-        "failure": report.failure.as_ref().map(|f| json!({
-            "component": f.component, "call": f.call, "time": f.time, "what": f.what, "log": f.log,
-        })),
-    })
-}
-
 fn summary(report: &Report) -> String {
     use std::fmt::Write;
-    let (wall, rate, inside) = rates(report);
+    let rates = report.rates();
     let s = &report.statistics;
     let mut out = String::new();
     let _ = writeln!(
         out,
         "{}: {} master over {}, h = {} s, {} of {} steps",
         report.system,
-        scheme_name(report.scheme),
+        report.scheme.name(),
         report.order.join(" -> "),
         report.step,
         s.points.saturating_sub(1),
@@ -298,8 +202,10 @@ fn summary(report: &Report) -> String {
     }
     let _ = writeln!(
         out,
-        "  wall time {wall:.3} s, {rate:.0} steps/s, {:.1} % inside the FMUs, {} heap allocations in the loop",
-        100.0 * inside,
+        "  wall time {:.3} s, {:.0} steps/s, {:.1} % inside the FMUs, {} heap allocations in the loop",
+        rates.wall_seconds,
+        rates.steps_per_second,
+        100.0 * rates.inside_fmus,
         s.allocations
     );
     for w in &s.warnings {

@@ -5,6 +5,7 @@
 //! a coordinate axis make its products a few entries.
 
 mod aba;
+mod checked_robot;
 mod coriolis;
 mod crba;
 mod gravity;

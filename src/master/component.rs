@@ -2,11 +2,11 @@
 //! variables read from its own modelDescription.xml (with the ModelStructure's
 //! dependencies, which the `fmi` crate's schema does not keep).
 
+use crate::export_settings::{ExportSettings, SETTINGS_FILE};
+use crate::package::{Element, parse_xml};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::{Fmi2Error, Fmi2Res};
-use robofmu::export_settings::{ExportSettings, SETTINGS_FILE};
-use robofmu::package::{Element, parse_xml};
 use std::collections::HashMap;
 use std::path::Path;
 

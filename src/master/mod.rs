@@ -11,6 +11,7 @@ mod parameters;
 mod plot;
 mod recorder;
 mod run;
+mod summary;
 mod system;
 mod tracking;
 mod wiring;
@@ -18,12 +19,14 @@ mod wiring;
 pub use plot::{PlotColumns, plot};
 pub use recorder::Recorder;
 pub use run::{Failure, Scheme, Statistics};
+pub use summary::Rates;
 pub use tracking::{Extremes, Tracking};
 
+use crate::design_file::DesignFile;
+use crate::progress::Progress;
+use crate::ssp::{ClosedLoop, Role};
 use component::Component;
 use exchange::Exchange;
-use robofmu::design_file::DesignFile;
-use robofmu::ssp::{ClosedLoop, Role};
 use std::path::Path;
 use tracking::{Probe, role_variables};
 
@@ -41,7 +44,6 @@ pub struct Request<'a> {
     pub record_every: Option<usize>,
     /// The time from which the settled metrics are taken (None: the last quarter).
     pub settle: Option<f64>,
-    pub progress: Option<&'a indicatif::ProgressBar>,
 }
 
 pub struct Report {
@@ -101,7 +103,8 @@ fn positive(value: f64, what: &str) -> Result<f64, String> {
     }
 }
 
-pub fn simulate(request: &Request) -> Result<Report, String> {
+/// Runs the system of `request`, telling `progress` how far it has got.
+pub fn simulate(request: &Request, progress: &mut dyn Progress) -> Result<Report, String> {
     log_capture::install();
     let mut system = system::load_system(request.system)?;
     let at = request.system.display().to_string();
@@ -222,7 +225,7 @@ pub fn simulate(request: &Request) -> Result<Report, String> {
         &mut exchange,
         request.scheme,
         &timing,
-        request.progress,
+        progress,
         &mut observe,
     );
     if failure.is_none() {
@@ -261,7 +264,7 @@ fn plot_columns(
                 .collect()
         }))
     };
-    let task: Option<robofmu::kinematics::TaskSpace> = loop_.target.task.parse().ok();
+    let task: Option<crate::kinematics::TaskSpace> = loop_.target.task.parse().ok();
     let task_error = columns(Role::TaskError)?
         .unwrap_or_default()
         .into_iter()

@@ -3,9 +3,9 @@
 //! `--set COMPONENT.VARIABLE=VALUE`, in that order.
 
 use super::component::{CallError, Component, ValueType};
-use robofmu::design_file::{DesignFile, DesignTarget};
-use robofmu::fmus::variables::Start;
-use robofmu::ssp::Parameter;
+use crate::design_file::{DesignFile, DesignTarget};
+use crate::fmus::variables::Start;
+use crate::ssp::Parameter;
 
 /// Variable `variable` of component `component` gets `value`.
 pub struct Assignment {

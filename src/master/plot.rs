@@ -4,9 +4,9 @@
 //! the drive torques. Each panel has one unit.
 
 use super::recorder::Recorder;
+use crate::design_file::Guarantee;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
-use robofmu::design_file::Guarantee;
 use std::path::Path;
 
 /// Columns of the record that carry a closed loop's roles.

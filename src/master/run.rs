@@ -15,8 +15,8 @@ use super::component::{CallError, Component};
 use super::exchange::{Exchange, Ports};
 use super::log_capture::last_lines;
 use super::wiring::Wiring;
+use crate::progress::Progress;
 use fmi::fmi2::{Fmi2Error, Fmi2Res};
-use indicatif::ProgressBar;
 use std::ops::Range;
 use std::time::{Duration, Instant};
 
@@ -256,7 +256,7 @@ pub fn run(
     exchange: &mut Exchange,
     scheme: Scheme,
     timing: &Timing,
-    progress: Option<&ProgressBar>,
+    progress: &mut dyn Progress,
     observe: &mut dyn FnMut(f64, &Exchange),
 ) -> (Statistics, Option<Failure>) {
     let count = components.len();
@@ -270,6 +270,8 @@ pub fn run(
     };
     let started = Instant::now();
     let allocations_before = allocations();
+    progress.begin("simulating", timing.steps as u64);
+    let mut reported = 0;
     let mut progress_allocations = 0;
     let mut last_drawn = started;
     let mut timed_wall = Duration::ZERO;
@@ -327,12 +329,10 @@ pub fn run(
             break;
         }
         k += 1;
-        if let Some(bar) = progress
-            && k % 1024 == 0
-            && last_drawn.elapsed() > PROGRESS_EVERY
-        {
+        if k % 1024 == 0 && last_drawn.elapsed() > PROGRESS_EVERY {
             let before = allocations();
-            bar.set_position(k as u64);
+            progress.advance((k - reported) as u64);
+            reported = k;
             last_drawn = Instant::now();
             progress_allocations += allocations() - before;
         }

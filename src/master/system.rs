@@ -3,7 +3,7 @@
 //! instantiated, its parameter files read.
 
 use super::component::Component;
-use robofmu::ssp::{Parameter, SSD_FILE, SystemDescription, read_parameter_set, read_system};
+use crate::ssp::{Parameter, SSD_FILE, SystemDescription, read_parameter_set, read_system};
 use std::path::{Path, PathBuf};
 
 pub struct LoadedSystem {

@@ -5,9 +5,9 @@
 
 use super::component::Component;
 use super::exchange::Exchange;
-use robofmu::design_file::Guarantee;
-use robofmu::kinematics::TaskSpace;
-use robofmu::ssp::{ClosedLoop, Role};
+use crate::design_file::Guarantee;
+use crate::kinematics::TaskSpace;
+use crate::ssp::{ClosedLoop, Role};
 
 /// Where a recorded value is read: an output slot or an extra slot.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

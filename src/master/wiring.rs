@@ -4,7 +4,7 @@
 //! deterministically by reading one of its connections from the previous step.
 
 use super::component::{Component, ValueType};
-use robofmu::ssp::SystemDescription;
+use crate::ssp::SystemDescription;
 
 /// One connection: output `output` of component `from` drives input `input` of `to`
 /// as `factor * value + offset`.
@@ -89,7 +89,7 @@ pub fn wire(system: &SystemDescription, components: &[Component]) -> Result<Wiri
                 components[other.from].model.variables[other.output].name
             ));
         }
-        let transformation = c.transformation.unwrap_or(robofmu::ssp::LinearTransformation {
+        let transformation = c.transformation.unwrap_or(crate::ssp::LinearTransformation {
             factor: 1.0,
             offset: 0.0,
         });

@@ -2,61 +2,24 @@
 //! merged, off-chain movable joints locked at 0 and their subtrees carried as payload.
 
 use super::close_names::close_names;
-use super::drive_file::drive_file_beside;
 use super::inertial_check::{check_finite, check_inertial};
 use super::transmissions::mechanical_reductions;
 use super::urdf_elements::UrdfElements;
-use super::{
-    DEFAULT_GRAVITY, Joint, JointKind, JointLimits, LinkFrame, LoadError, ModelError, Robot, UrdfDrive,
-};
-use crate::dynamics::aba;
+use super::{DEFAULT_GRAVITY, Joint, JointKind, JointLimits, LinkFrame, ModelError, Robot, UrdfDrive};
 use crate::spatial::{Inertia, Transform};
-use crate::workspace::Workspace;
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use std::collections::HashMap;
-use std::path::Path;
 use urdf_rs::JointType;
 
 impl Robot {
-    /// Loads the chain from the root link to `tip` (default: the only leaf).
-    /// Mesh references are never opened.
-    pub fn from_urdf_file(path: impl AsRef<Path>, tip: Option<&str>) -> Result<Robot, LoadError> {
-        let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|source| LoadError::Io {
-            path: path.to_owned(),
-            source,
-        })?;
-        Robot::from_urdf_str(&text, tip).map_err(|source| LoadError::Model {
-            path: path.to_owned(),
-            source,
-        })
-    }
-
-    /// Loads the chain as [`Robot::from_urdf_file`] does, with the drive trains of the
-    /// drive file beside the URDF (`<stem>.drives.toml`) when there is one.
-    pub fn load(path: impl AsRef<Path>, tip: Option<&str>) -> Result<Robot, LoadError> {
-        let path = path.as_ref();
-        let mut robot = Robot::from_urdf_file(path, tip)?;
-        let drives = drive_file_beside(path);
-        if drives.exists() {
-            let text = std::fs::read_to_string(&drives).map_err(|source| LoadError::Io {
-                path: drives.clone(),
-                source,
-            })?;
-            robot
-                .apply_drive_file(&text)
-                .map_err(|source| LoadError::Drives { path: drives, source })?;
-        }
-        Ok(robot)
-    }
-
-    pub fn from_urdf_str(text: &str, tip: Option<&str>) -> Result<Robot, ModelError> {
+    /// Reads the chain from the root link to `tip` (default: the only leaf) with the
+    /// checks the URDF alone allows; [`Robot::from_urdf_str`] adds those that need the
+    /// dynamics. Mesh references are never opened.
+    pub fn read_urdf_str(text: &str, tip: Option<&str>) -> Result<Robot, ModelError> {
         let elements = UrdfElements::split(text)?;
         let urdf = elements.read()?;
         let reductions = mechanical_reductions(&elements.wrap(&elements.transmissions))?;
-        let robot = build(&urdf, &reductions, tip)?;
-        check_mass_matrix(&robot)?;
-        Ok(robot)
+        build(&urdf, &reductions, tip)
     }
 }
 
@@ -396,32 +359,4 @@ impl<'a> Tree<'a> {
         path.reverse();
         path
     }
-}
-
-/// The mass matrix must be positive definite at q = 0. It is iff every pivot
-/// D_i = S_i . I^A_i S_i of the articulated-body algorithm is > 0 (they are the pivots
-/// of a factorization of M, tip first), which takes O(n); the joint whose pivot
-/// vanishes moves no inertia about its axis that its outer joints could not take up.
-fn check_mass_matrix(robot: &Robot) -> Result<(), ModelError> {
-    let n = robot.dof();
-    let mut ws = Workspace::for_recursions(robot);
-    let zeros = vec![0.0; n];
-    aba(robot, &mut ws, &zeros, &zeros, &zeros);
-    let pivots = ws.articulated_pivots();
-    // From the tip, where the recursion starts: a zero pivot poisons those inside it.
-    // Each is judged against the largest outside it.
-    let mut scale = 0.0f64;
-    for i in (0..n).rev() {
-        let d = pivots[i];
-        let name = || robot.joints[i].name.clone();
-        // Beyond 1e100 the products in the dynamics overflow long before any motion.
-        if !d.is_finite() || d > 1e100 {
-            return Err(ModelError::MassMatrixNotFinite(name()));
-        }
-        scale = scale.max(d);
-        if d <= 1e-12 * scale {
-            return Err(ModelError::SingularMassMatrix(name()));
-        }
-    }
-    Ok(())
 }

@@ -2,6 +2,8 @@
 //! archive around it.
 
 mod archive;
+mod closed_loop;
+mod library_file;
 mod model_description;
 mod physical_units;
 mod system_archive;
@@ -10,6 +12,8 @@ pub use archive::{
     CheckedResources, Description, ExportedFmu, PlatformLibrary, check_resources, describe, export_fmu,
     write_fmu, write_zip,
 };
+pub use closed_loop::ClosedLoopExport;
+pub use library_file::{LibraryError, linux_library, platform_library, read_library};
 pub use system_archive::{PackagedUnit, Plant, SystemSource, closed_loop_system, export_system};
 mod fmu_reader;
 mod platform_binary;

@@ -1,36 +1,13 @@
+use super::SINGULAR_RATIO;
 use super::configuration_figures::{ConfigurationFigures, FigureEvaluator};
 use super::region::{Region, RegionError, RegionPoint};
-use super::region_search::{FigureSource, FreeJoints, RegionFigures, explore};
+use super::region_search::{FigureSource, FreeJoints, RegionFigures, Sampling, explore};
 use super::trajectory_norms::TrajectoryNorms;
-use super::{Progress, SINGULAR_RATIO};
 use crate::control::trajectory::Trajectory;
 use crate::kinematics::TaskSpace;
 use crate::model::Robot;
+use crate::progress::Progress;
 use crate::workspace::Workspace;
-
-/// How densely the region is explored.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Sampling {
-    /// Instants of the pass (evenly spaced, both ends included).
-    pub times: usize,
-    /// Tube offsets per instant: half on the tube's surface, half inside.
-    pub offsets_per_time: usize,
-    /// Best samples of each figure that coordinate ascent starts from.
-    pub climb_starts: usize,
-    /// Times the ascent halves its step before it stops.
-    pub climb_halvings: usize,
-}
-
-impl Default for Sampling {
-    fn default() -> Self {
-        Sampling {
-            times: 128,
-            offsets_per_time: 32,
-            climb_starts: 3,
-            climb_halvings: 7,
-        }
-    }
-}
 
 /// A bound and the region point where it was reached.
 #[derive(Clone, Debug, PartialEq)]

@@ -1,11 +1,12 @@
-use super::Progress;
-use super::bounds::{RegionBounds, Sampling, region_bounds};
-use super::procedure::{Design, DesignError, Gains, design, design_diagonal};
+use super::bounds::{RegionBounds, region_bounds};
+use super::procedure::{self, Design, DesignError, Gains, design, design_diagonal};
 use super::region::RegionError;
+use super::region_search::Sampling;
 use super::search::search_gains;
 use crate::control::trajectory::Trajectory;
 use crate::kinematics::TaskSpace;
 use crate::model::Robot;
+use crate::progress::Progress;
 use std::fmt;
 
 /// Rounds of the self-consistency loop before it gives up.
@@ -96,8 +97,7 @@ impl GainChoice {
 
 /// (40)'s ki_max = 2 kp^2 lambda_min{M} / (lambda_max{M}^2 - lambda_min{M}^2).
 pub fn ki_max(bounds: &RegionBounds, kp: f64) -> f64 {
-    let (lmin, lmax) = (bounds.mass_min.value, bounds.mass_max.value);
-    2.0 * kp * kp * lmin / (lmax * lmax - lmin * lmin)
+    procedure::ki_max(kp, bounds.mass_min.value, bounds.mass_max.value)
 }
 
 /// What the tuning is for.

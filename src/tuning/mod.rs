@@ -14,7 +14,7 @@ mod region_search;
 mod search;
 mod trajectory_norms;
 
-pub use bounds::{Extreme, FrictionBounds, RegionBounds, Sampling, region_bounds};
+pub use bounds::{Extreme, FrictionBounds, RegionBounds, region_bounds};
 pub use configuration_figures::{ConfigurationFigures, FigureEvaluator};
 pub use consistency::{
     GainChoice, GainRequest, MAX_ROUNDS, Round, TuneError, TuneProblem, Tuned, balanced_kp, ki_max, tune,
@@ -22,28 +22,14 @@ pub use consistency::{
 pub use halton::halton_point;
 pub use nominal_torque::nominal_peak_torque;
 pub use procedure::{
-    Design, DesignError, ETA_PRIME_FACTOR, Gains, PseudoInverseRateForm, design, design_diagonal, preference,
+    Design, DesignError, ETA_PRIME_FACTOR, Gains, PseudoInverseRateForm, design, design_diagonal,
+    lambda1_paper, preference, task_gain_min,
 };
 pub use region::{Region, RegionError, RegionPoint};
-pub use region_search::FreeJoints;
+pub use region_search::{FreeJoints, Sampling};
 pub use search::search_gains;
 pub use trajectory_norms::TrajectoryNorms;
 
 /// A region whose sigma_min(J) falls below this times kJ reaches a kinematic
 /// singularity: the bounds (and gamma) there are meaningless.
 pub const SINGULAR_RATIO: f64 = 1e-3;
-
-/// Told how far a long computation has got (e.g. to draw a progress bar).
-pub trait Progress {
-    /// A stage of `total` steps begins.
-    fn begin(&mut self, stage: &str, total: u64);
-    fn advance(&mut self, steps: u64);
-}
-
-/// Reports nothing.
-pub struct Silent;
-
-impl Progress for Silent {
-    fn begin(&mut self, _stage: &str, _total: u64) {}
-    fn advance(&mut self, _steps: u64) {}
-}

@@ -162,6 +162,49 @@ impl fmt::Display for DesignError {
 
 impl std::error::Error for DesignError {}
 
+/// (40)'s ki_max = 2 kp^2 lambda_min{M} / (lambda_max{M}^2 - lambda_min{M}^2).
+pub fn ki_max(kp: f64, lmin: f64, lmax: f64) -> f64 {
+    2.0 * kp * kp * lmin / (lmax * lmax - lmin * lmin)
+}
+
+/// (46)'s bound on the task gain: lambda_min{K} > kJ^2 / (4 kp).
+pub fn task_gain_min(kj: f64, kp: f64) -> f64 {
+    kj * kj / (4.0 * kp)
+}
+
+/// lambda_min{P1} of (38), the paper's lower bound V >= [|x~|, |xi|, |v~|] P1 [..]^T.
+///
+/// V = |x~|^2 / 2 + xi' (alpha kp I + alpha^2 M / 2) xi + alpha xi' M v~ + v~' M v~ / 2 (36).
+/// Each term is bounded below on its own: xi' M xi >= lmin |xi|^2, v~' M v~ >= lmin |v~|^2,
+/// and the cross term, whose sign is free, by |xi' M v~| <= lmax |xi| |v~|. So
+///
+/// ```text
+/// P1 = [ 1/2  0                          0           ]
+///      [ 0    alpha kp + alpha^2 lmin/2  -alpha lmax/2 ]
+///      [ 0    -alpha lmax/2              lmin/2      ]
+/// ```
+///
+/// with lambda_max{M} off the diagonal, and P1 > 0 iff its determinant
+/// alpha kp lmin / 2 - alpha^2 (lmax^2 - lmin^2) / 4 > 0, which is exactly (39). The
+/// sharper `lambda1` of NOTES.md writes V = |x~|^2 / 2 + alpha kp |xi|^2 + phi' M phi / 2,
+/// phi = alpha xi + v~, and bounds only phi' M phi >= lmin |phi|^2: its block has
+/// alpha lmin / 2 off the diagonal and no lmax at all.
+pub fn lambda1_paper(alpha: f64, kp: f64, lmin: f64, lmax: f64) -> f64 {
+    Matrix3::new(
+        0.5,
+        0.0,
+        0.0,
+        0.0,
+        alpha * kp + 0.5 * alpha * alpha * lmin,
+        -0.5 * alpha * lmax,
+        0.0,
+        -0.5 * alpha * lmax,
+        0.5 * lmin,
+    )
+    .symmetric_eigenvalues()
+    .min()
+}
+
 /// The paper's tuning procedure (section 4.3, steps 1-11) with the corrections of
 /// the README: strict (40) and (46), the sharper lambda1, bounds over the region, and
 /// kdJp bounded through the joint speed in the better of two valid forms
@@ -224,10 +267,10 @@ pub fn design_diagonal(
     if spread.is_nan() || spread <= f64::EPSILON * lmax * lmax {
         return Err(DesignError::KiMaxUnbounded { mass: lmax });
     }
-    let ki_max = 2.0 * kp * kp * lmin / spread;
+    let ki_max = ki_max(kp, lmin, lmax);
     let ki = ki_fraction * ki_max;
     let alpha = ki / kp;
-    let task_gain_min = kj * kj / (4.0 * kp);
+    let task_gain_min = task_gain_min(kj, kp);
     if task_gain_min.is_nan() || lk <= task_gain_min {
         return Err(DesignError::TaskGainTooSmall {
             task_gain: lk,
@@ -236,19 +279,7 @@ pub fn design_diagonal(
     }
 
     // Step 6.
-    let lambda1_paper = Matrix3::new(
-        0.5,
-        0.0,
-        0.0,
-        0.0,
-        alpha * kp + 0.5 * alpha * alpha * lmin,
-        -0.5 * alpha * lmax,
-        0.0,
-        -0.5 * alpha * lmax,
-        0.5 * lmin,
-    )
-    .symmetric_eigenvalues()
-    .min();
+    let lambda1_paper = lambda1_paper(alpha, kp, lmin, lmax);
     let lower_block = Matrix2::new(
         alpha * kp + 0.5 * alpha * alpha * lmin,
         0.5 * alpha * lmin,

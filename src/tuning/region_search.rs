@@ -1,9 +1,32 @@
-use super::Progress;
-use super::bounds::Sampling;
 use super::halton::{HaltonBall, halton_point};
 use super::region::{Region, RegionError, RegionPoint};
 use crate::model::Robot;
+use crate::progress::Progress;
 use crate::workspace::Workspace;
+
+/// How densely the region is explored.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sampling {
+    /// Instants of the pass (evenly spaced, both ends included).
+    pub times: usize,
+    /// Tube offsets per instant: half on the tube's surface, half inside.
+    pub offsets_per_time: usize,
+    /// Best samples of each figure that coordinate ascent starts from.
+    pub climb_starts: usize,
+    /// Times the ascent halves its step before it stops.
+    pub climb_halvings: usize,
+}
+
+impl Default for Sampling {
+    fn default() -> Self {
+        Sampling {
+            times: 128,
+            offsets_per_time: 32,
+            climb_starts: 3,
+            climb_halvings: 7,
+        }
+    }
+}
 
 /// Moves tried at one step size before it is halved anyway.
 const MOVES_PER_STEP: usize = 3;

@@ -7,7 +7,8 @@ use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 use robofmu::control::trajectory::Trajectory;
 use robofmu::kinematics::{TaskKinematics, TaskSpace, task_error};
-use robofmu::tuning::{Region, RegionBounds, RegionError, RegionPoint, Sampling, Silent, region_bounds};
+use robofmu::progress::Silent;
+use robofmu::tuning::{Region, RegionBounds, RegionError, RegionPoint, Sampling, region_bounds};
 use robofmu::{Robot, Workspace};
 
 #[derive(Clone)]

@@ -3,10 +3,9 @@ use super::ideal_motion::MotionSingularity;
 use crate::control::trajectory::Trajectory;
 use crate::kinematics::{TaskKinematics, TaskSpace};
 use crate::model::Robot;
+use crate::progress::Progress;
 use crate::tuning::region_search::{FigureSource, FreeJoints, RegionFigures, explore};
-use crate::tuning::{
-    Extreme, FrictionBounds, Progress, Region, RegionError, RegionPoint, SINGULAR_RATIO, Sampling,
-};
+use crate::tuning::{Extreme, FrictionBounds, Region, RegionError, RegionPoint, SINGULAR_RATIO, Sampling};
 use crate::workspace::Workspace;
 
 /// A column of J counts as vanishing below this times ||J||.

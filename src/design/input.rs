@@ -1,0 +1,82 @@
+//! What a design is asked for: a robot, a task, a desired trajectory and the tube about it
+//! whose joint configurations the model bounds are taken over, checked.
+
+use super::robot_source::LoadedRobot;
+use crate::Robot;
+use crate::control::trajectory::Trajectory;
+use crate::defaults::loop_defaults;
+use crate::fmus::DEFAULT_STEP_SIZE;
+use crate::kinematics::TaskSpace;
+use std::fmt;
+
+/// Why a request cannot be designed for.
+#[derive(Clone, Debug, PartialEq)]
+pub enum InputError {
+    /// A value is malformed or out of its range (the user's input must change).
+    Invalid(String),
+    /// The values are well formed but nothing fits them (no robot, no reachable start).
+    Failed(String),
+}
+
+impl fmt::Display for InputError {
+    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        match self {
+            InputError::Invalid(message) | InputError::Failed(message) => f.write_str(message),
+        }
+    }
+}
+
+/// The robot, task, trajectory and tube of a design, checked.
+pub struct DesignInput {
+    pub robot: Robot,
+    /// The URDF text the robot came from.
+    pub urdf_text: String,
+    pub space: TaskSpace,
+    pub trajectory: Trajectory,
+    /// Where inverse kinematics starts; the region is the branch connected to it.
+    pub q0: Vec<f64>,
+    /// The tube radius rho about the trajectory (task units: m, rad).
+    pub tube: f64,
+}
+
+impl DesignInput {
+    /// `trajectory` is the Trajectory FMU's parameters ("shape=circle;x0=...") or `default`,
+    /// the circle `robofmu export` makes from `q0` (or from the start it chooses).
+    pub fn new(
+        loaded: LoadedRobot,
+        space: TaskSpace,
+        trajectory: &str,
+        tube: f64,
+        q0: Option<&[f64]>,
+    ) -> Result<DesignInput, InputError> {
+        let LoadedRobot { robot, urdf_text, .. } = loaded;
+        if !(tube > 0.0 && tube.is_finite()) {
+            return Err(InputError::Invalid(format!("--tube {tube} must be > 0")));
+        }
+        if let Some(q0) = q0 {
+            robot
+                .check_len("--q0", q0)
+                .map_err(|e| InputError::Invalid(e.to_string()))?;
+        }
+        let (trajectory, q0) = if trajectory == "default" {
+            let defaults = loop_defaults(&robot, space, q0, DEFAULT_STEP_SIZE)
+                .map_err(|e| InputError::Failed(format!("--trajectory default: {e}")))?;
+            (defaults.parameters.trajectory, defaults.parameters.q0)
+        } else {
+            let trajectory = Trajectory::parse(trajectory, space.dim())
+                .map_err(|e| InputError::Invalid(format!("--trajectory: {e}")))?;
+            (
+                trajectory,
+                q0.map_or_else(|| vec![0.0; robot.dof()], <[f64]>::to_vec),
+            )
+        };
+        Ok(DesignInput {
+            robot,
+            urdf_text,
+            space,
+            trajectory,
+            q0,
+            tube,
+        })
+    }
+}

@@ -1,0 +1,99 @@
+//! One export: every unit's FMU and the two closed-loop systems they make.
+
+use super::archive::{PlatformLibrary, describe, write_fmu};
+use super::fmu_reader::FmuArchive;
+use super::system_archive::{PackagedUnit, Plant, SystemSource, export_system};
+use crate::Robot;
+use crate::design_file::{DesignTarget, Guarantee};
+use crate::export_settings::ExportSettings;
+use crate::fmus::UnitKind;
+use crate::kinematics::TaskSpace;
+use crate::loop_parameters::LoopParameters;
+use std::path::Path;
+
+/// One closed loop to write: every unit's FMU and the two systems.
+pub struct ClosedLoopExport<'a> {
+    pub robot: &'a Robot,
+    pub urdf_text: &'a str,
+    pub task: TaskSpace,
+    pub parameters: &'a LoopParameters,
+    pub guarantee: Option<Guarantee>,
+    pub name: &'a str,
+    pub step: f64,
+    pub stop: f64,
+    /// Overwrite FMUs of another export with the same names.
+    pub force: bool,
+}
+
+impl ClosedLoopExport<'_> {
+    /// Writes the FMUs and systems into `out`; returns a line per file written. Unless
+    /// `force`, nothing is written when an FMU there holds another export.
+    pub fn write(&self, libraries: &[PlatformLibrary], out: &Path) -> Result<Vec<String>, String> {
+        let described = UnitKind::ALL
+            .into_iter()
+            .map(|unit| {
+                let settings = ExportSettings::new(
+                    unit,
+                    self.name,
+                    self.robot,
+                    self.urdf_text,
+                    self.task,
+                    self.parameters.clone(),
+                );
+                let description = describe(&settings, self.robot, self.urdf_text)?;
+                Ok((unit, settings, description))
+            })
+            .collect::<Result<Vec<_>, String>>()?;
+        if !self.force {
+            for (_, settings, description) in &described {
+                let path = out.join(format!("{}.fmu", settings.model_identifier()));
+                refuse_overwrite(&path, &description.guid)?;
+            }
+        }
+        let mut written = Vec::new();
+        let mut units = Vec::new();
+        for (unit, settings, description) in described {
+            let fmu = write_fmu(settings, description, self.urdf_text, libraries, out)?;
+            written.push(format!("{}  {}", fmu.path.display(), fmu.guid));
+            units.push(PackagedUnit {
+                unit,
+                path: fmu.path,
+                table: fmu.table,
+            });
+        }
+        let system = SystemSource {
+            name: self.name,
+            target: DesignTarget::of(self.robot, self.urdf_text, self.task),
+            guarantee: self.guarantee.clone(),
+            units: &units,
+            step_size: self.step,
+            stop_time: self.stop,
+        };
+        for plant in Plant::ALL {
+            written.push(export_system(&system, plant, out)?.display().to_string());
+        }
+        Ok(written)
+    }
+}
+
+/// Err when `path` holds an FMU other than the one with `guid` (a re-export of the same
+/// unit has the same GUID and is overwritten).
+fn refuse_overwrite(path: &Path, guid: &str) -> Result<(), String> {
+    if !path.exists() {
+        return Ok(());
+    }
+    let existing = FmuArchive::open(path)
+        .and_then(|fmu| fmu.model_description())
+        .map(|description| description.attribute("guid").unwrap_or_default().to_string());
+    match existing {
+        Ok(existing) if existing == guid => Ok(()),
+        Ok(existing) => Err(format!(
+            "{} exists and holds another export (GUID {existing}; this one is {guid}: another robot, chain, task or setting); export under another --name, or give --force to overwrite it",
+            path.display()
+        )),
+        Err(e) => Err(format!(
+            "{} exists and is not an FMU ({e}); move it away, or give --force to overwrite it",
+            path.display()
+        )),
+    }
+}

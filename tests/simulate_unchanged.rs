@@ -1,0 +1,125 @@
+//! The shipped robots' exported systems, run by the library's master, give the summaries
+//! recorded in tests/data/simulate_summaries.json to 12 significant digits: a change of the
+//! code's structure changes no number a user sees.
+
+use robofmu::design::{ExportPlan, ExportRequest, RobotSource};
+use robofmu::kinematics::TaskSpace;
+use robofmu::master::{Request, Scheme, simulate};
+use robofmu::package::linux_library;
+use robofmu::progress::Silent;
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const STOP: f64 = 1.5;
+const DIGITS: f64 = 1e-12;
+
+/// librobofmu.so of this code, built with this test's profile: `cargo test` builds the
+/// library only as the rlib the tests link.
+fn library_of_this_build() -> PathBuf {
+    let profile_dir = std::env::current_exe()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .to_owned();
+    let mut build = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+    build
+        .args(["build", "--lib"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"));
+    if !cfg!(debug_assertions) {
+        build.arg("--release");
+    }
+    let status = build.status().unwrap();
+    assert!(status.success(), "cargo build --lib failed");
+    profile_dir.join("librobofmu.so")
+}
+
+fn export(urdf: Option<&str>, task: TaskSpace, library: &Path, out: &Path) -> String {
+    let source = RobotSource {
+        urdf: urdf.map(|u| Path::new(env!("CARGO_MANIFEST_DIR")).join(u)),
+        ..RobotSource::default()
+    };
+    let loaded = source.load().unwrap();
+    let request = ExportRequest {
+        task,
+        name: None,
+        q0: None,
+        design: None,
+        step: 1e-3,
+        stop: None,
+    };
+    let plan = ExportPlan::new(&loaded, &request).unwrap();
+    let library = linux_library(Some(library)).unwrap();
+    plan.closed_loop(&loaded, false).write(&[library], out).unwrap();
+    plan.name
+}
+
+/// Every number of `expected` within 12 digits in `actual`, everything else equal.
+fn assert_close(expected: &Value, actual: &Value, at: &str) {
+    match (expected, actual) {
+        (Value::Number(e), Value::Number(a)) => {
+            let (e, a) = (e.as_f64().unwrap(), a.as_f64().unwrap());
+            assert!(
+                (e - a).abs() <= DIGITS * e.abs().max(a.abs()),
+                "{at}: {a:e}, recorded {e:e}"
+            );
+        }
+        (Value::Object(e), Value::Object(a)) => {
+            for (key, value) in e {
+                let actual = a.get(key).unwrap_or_else(|| panic!("{at}.{key} is missing"));
+                assert_close(value, actual, &format!("{at}.{key}"));
+            }
+        }
+        (Value::Array(e), Value::Array(a)) => {
+            assert_eq!(e.len(), a.len(), "{at}: length");
+            for (k, (e, a)) in e.iter().zip(a).enumerate() {
+                assert_close(e, a, &format!("{at}[{k}]"));
+            }
+        }
+        _ => assert_eq!(expected, actual, "{at}"),
+    }
+}
+
+#[test]
+fn the_shipped_systems_run_as_recorded() {
+    let recorded: Value = serde_json::from_str(
+        &std::fs::read_to_string(
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/simulate_summaries.json"),
+        )
+        .unwrap(),
+    )
+    .unwrap();
+    let library = library_of_this_build();
+    let folder = tempfile::tempdir().unwrap();
+    let out = folder.path();
+    let names = [
+        export(None, TaskSpace::Pose, &library, out),
+        export(
+            Some("robots/cicese_2dof.urdf"),
+            "planar-xz".parse().unwrap(),
+            &library,
+            out,
+        ),
+        export(Some("robots/ur5.urdf"), TaskSpace::Pose, &library, out),
+    ];
+    for name in names {
+        for system in ["System", "DrivenSystem"] {
+            let key = format!("{name}_{system}");
+            let path = out.join(format!("{key}.ssp"));
+            let request = Request {
+                system: &path,
+                scheme: Scheme::GaussSeidel,
+                step: None,
+                stop: Some(STOP),
+                design: None,
+                settings: &[],
+                record_every: None,
+                settle: None,
+            };
+            let report = simulate(&request, &mut Silent).unwrap();
+            assert_close(&recorded[&key], &report.to_json(), &key);
+        }
+    }
+}
