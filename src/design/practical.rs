@@ -65,6 +65,9 @@ pub struct Conditions {
     pub kp_min: f64,
     pub kp_max: f64,
     pub ki: f64,
+    /// lambda_min{M} and lambda_max{M} over the region.
+    pub mass_min: f64,
+    pub mass_max: f64,
     /// (39): lambda_min{P1} > 0.
     pub lambda1_paper: f64,
     /// (40): ki < ki_max.
@@ -176,6 +179,8 @@ pub fn practical(
         kp_min,
         kp_max,
         ki,
+        mass_min: bounds.mass_min.value,
+        mass_max: bounds.mass_max.value,
         lambda1_paper,
         ki_max,
         task_gain,
@@ -303,7 +308,9 @@ impl Practical {
                 "kp_min": c.kp_min,
                 "kp_max": c.kp_max,
                 "ki": c.ki,
-                "39": {"lambda1_paper": c.lambda1_paper, "holds": c.lambda1_paper > 0.0},
+                "lambda_min_M": c.mass_min,
+            "lambda_max_M": c.mass_max,
+            "39": {"lambda1_paper": c.lambda1_paper, "holds": c.lambda1_paper > 0.0},
                 "40": {"ki_max": c.ki_max, "holds": c.ki < c.ki_max},
                 "46": {"lambda_K": c.task_gain, "required": c.task_gain_min, "holds": c.task_gain > c.task_gain_min},
             },
