@@ -273,7 +273,12 @@ fn import_graph() -> BTreeMap<File, BTreeSet<File>> {
     let files = source_files();
     let texts: BTreeMap<File, String> = files
         .iter()
-        .map(|f| (f.clone(), code_of(&std::fs::read_to_string(Path::new(SRC).join(f)).unwrap())))
+        .map(|f| {
+            (
+                f.clone(),
+                code_of(&std::fs::read_to_string(Path::new(SRC).join(f)).unwrap()),
+            )
+        })
         .collect();
     let mut sources = Sources {
         files: files.iter().cloned().collect(),
@@ -286,9 +291,10 @@ fn import_graph() -> BTreeMap<File, BTreeSet<File>> {
         for (public, paths) in use_statements(code) {
             for path in paths.iter().filter(|_| public) {
                 let segments: Vec<&str> = path.split("::").collect();
-                if let (Some(item), Some(found)) =
-                    (segments.last(), sources.resolve(&own, &segments[..segments.len() - 1]))
-                {
+                if let (Some(item), Some(found)) = (
+                    segments.last(),
+                    sources.resolve(&own, &segments[..segments.len() - 1]),
+                ) {
                     items.insert(item.to_string(), found);
                 }
             }
@@ -340,7 +346,10 @@ fn floors() -> BTreeMap<String, usize> {
             floors.insert(module.to_owned(), floor);
         }
     }
-    assert!(!floors.is_empty(), "ARCHITECTURE.md's Floors table lists no module");
+    assert!(
+        !floors.is_empty(),
+        "ARCHITECTURE.md's Floors table lists no module"
+    );
     floors
 }
 
@@ -391,14 +400,18 @@ fn use_trees_expand_into_paths() {
         ["crate::a::b::C", "crate::a::b::D", "crate::a", "crate::a::F"]
     );
     let code = code_of("pub use x::{A, B};\n// use y::Z;\nfn f() { crate::m::g(\"crate::s\"); }\n");
-    assert_eq!(use_statements(&code), [(true, vec!["x::A".to_owned(), "x::B".to_owned()])]);
+    assert_eq!(
+        use_statements(&code),
+        [(true, vec!["x::A".to_owned(), "x::B".to_owned()])]
+    );
     assert_eq!(inline_paths(&code, "crate"), ["crate::m::g"]);
 }
 
 #[test]
 fn the_cycle_finder_finds_a_circle() {
-    let graph: BTreeMap<u8, BTreeSet<u8>> =
-        [(1, [2].into()), (2, [3].into()), (3, [1].into())].into_iter().collect();
+    let graph: BTreeMap<u8, BTreeSet<u8>> = [(1, [2].into()), (2, [3].into()), (3, [1].into())]
+        .into_iter()
+        .collect();
     assert_eq!(find_cycle(&graph), Some(vec![1, 2, 3, 1]));
     let graph: BTreeMap<u8, BTreeSet<u8>> = [(1, [2].into()), (2, [].into())].into_iter().collect();
     assert_eq!(find_cycle(&graph), None);
@@ -410,13 +423,16 @@ fn no_file_imports_a_higher_floor() {
     let mut upward = Vec::new();
     for (file, targets) in import_graph() {
         let Some(module) = top_module(&file) else { continue };
-        let floor = *floors
-            .get(&module)
-            .unwrap_or_else(|| panic!("ARCHITECTURE.md's Floors table has no row for module `{module}` (src/{file})"));
+        let floor = *floors.get(&module).unwrap_or_else(|| {
+            panic!("ARCHITECTURE.md's Floors table has no row for module `{module}` (src/{file})")
+        });
         for target in targets {
             let Some(to) = top_module(&target) else { continue };
             if floors[&to] > floor {
-                upward.push(format!("src/{file} ({module}, floor {floor}) -> src/{target} ({to}, floor {})", floors[&to]));
+                upward.push(format!(
+                    "src/{file} ({module}, floor {floor}) -> src/{target} ({to}, floor {})",
+                    floors[&to]
+                ));
             }
         }
     }
@@ -437,7 +453,12 @@ fn no_modules_import_each_other_in_a_circle() {
     for (file, targets) in import_graph() {
         let Some(module) = top_module(&file) else { continue };
         let entry = modules.entry(module.clone()).or_default();
-        entry.extend(targets.iter().filter_map(|t| top_module(t)).filter(|t| *t != module));
+        entry.extend(
+            targets
+                .iter()
+                .filter_map(|t| top_module(t))
+                .filter(|t| *t != module),
+        );
     }
     if let Some(cycle) = find_cycle(&modules) {
         panic!("modules import each other in a circle: {}", cycle.join(" -> "));

@@ -7,7 +7,7 @@ use super::{Numbers, RobotArgs, fail, parse_vector, refuse};
 use robofmu::design::{DesignInput, InputError, bounds_json, bounds_table, merge};
 use robofmu::kinematics::TaskSpace;
 use robofmu::tuning::{Sampling, region_bounds};
-use serde_json::json;
+use serde_json::{Value, json};
 use std::process::ExitCode;
 
 /// Bound M, C, g, J, J^+ and dJ/dt over the region of a task: the joint
@@ -49,6 +49,11 @@ pub struct RegionArgs {
 }
 
 impl RegionArgs {
+    /// What a result is for: the first keys of its JSON.
+    pub fn json_head(&self, input: &DesignInput) -> Value {
+        json!({"robot": input.robot.name, "task": input.space.to_string(), "trajectory": self.trajectory})
+    }
+
     /// The checked input, or why there is none.
     pub fn load(&self) -> Result<DesignInput, InputError> {
         let loaded = self.robot.load().map_err(InputError::Failed)?;
@@ -79,11 +84,7 @@ pub fn run(args: &BoundsArgs) -> ExitCode {
         Err(e) => return fail(e, 1),
     };
     if args.json {
-        let mut out = json!({
-            "robot": input.robot.name,
-            "task": input.space.to_string(),
-            "trajectory": args.region.trajectory,
-        });
+        let mut out = args.region.json_head(&input);
         merge(&mut out, bounds_json(&bounds));
         println!("{out}");
     } else {

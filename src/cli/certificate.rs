@@ -4,10 +4,9 @@
 
 use super::bounds::RegionArgs;
 use super::progress_bar::TerminalProgress;
-use super::{Numbers, USAGE_ERROR, fail, parse_vector, refuse};
+use super::{Numbers, USAGE_ERROR, fail, parse_vector, positive, refuse};
 use robofmu::design::{CertificateRequest, FREE_JOINT_BOX, RegionCertificate, merge};
 use robofmu::tuning::certificate::GainPattern;
-use serde_json::json;
 use std::process::ExitCode;
 
 /// Certify the continuous closed loop (RMRC vd = J^+ (xd' + K x~), PI drive
@@ -59,18 +58,11 @@ fn per_joint(what: &str, v: &Numbers, n: usize) -> Result<Vec<f64>, String> {
 }
 
 fn check_ranges(args: &CertificateArgs) -> Result<(), String> {
-    let positive = |name: &str, v: f64| {
-        if v > 0.0 && v.is_finite() {
-            Ok(())
-        } else {
-            Err(format!("--{name} {v} must be > 0"))
-        }
-    };
-    positive("K", args.task_gain)?;
-    positive("alpha", args.alpha)?;
-    positive("free-joint-box", args.free_joint_box)?;
+    positive("K", args.task_gain, "", "")?;
+    positive("alpha", args.alpha, "", "")?;
+    positive("free-joint-box", args.free_joint_box, "", "")?;
     if let Some(c) = args.c {
-        positive("c", c)?;
+        positive("c", c, "", "")?;
     }
     if !(args.z0 >= 0.0 && args.z0 < args.region.tube) {
         return Err(format!(
@@ -121,11 +113,7 @@ pub fn run(args: &CertificateArgs) -> ExitCode {
         Err(e) => return fail(e, 1),
     };
     if args.json {
-        let mut out = json!({
-            "robot": input.robot.name,
-            "task": input.space.to_string(),
-            "trajectory": args.region.trajectory,
-        });
+        let mut out = args.region.json_head(&input);
         merge(&mut out, certificate.to_json());
         println!("{out}");
     } else {

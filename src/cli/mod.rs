@@ -70,6 +70,16 @@ pub fn parse_vector(text: &str) -> Result<Numbers, String> {
         .map(Numbers)
 }
 
+/// Err unless the value of `--flag` is a finite number > 0: "--flag V must be[ kind] >
+/// 0[ unit]".
+pub fn positive(flag: &str, value: f64, kind: &str, unit: &str) -> Result<(), String> {
+    if value > 0.0 && value.is_finite() {
+        Ok(())
+    } else {
+        Err(format!("--{flag} {value} must be{kind} > 0{unit}"))
+    }
+}
+
 /// Prints a one-line error and returns the exit code.
 pub fn fail(message: impl std::fmt::Display, code: u8) -> ExitCode {
     eprintln!("robofmu: error: {message}");

@@ -3,7 +3,7 @@
 
 use super::bounds::RegionArgs;
 use super::progress_bar::TerminalProgress;
-use super::{USAGE_ERROR, fail, refuse};
+use super::{USAGE_ERROR, fail, positive, refuse};
 use robofmu::design::{
     DesignInput, DriveLimits, merge, paper_certificate, paper_design_file, practical, rounds_table,
     significant, tune_paper, tuned_json, tuned_table,
@@ -121,12 +121,8 @@ pub fn run(args: &TuneArgs) -> ExitCode {
     drop(progress);
     let limits = DriveLimits::of(&input.robot, &tuned, args.bandwidth);
     if args.json {
-        let mut out = json!({
-            "robot": input.robot.name,
-            "task": input.space.to_string(),
-            "trajectory": args.region.trajectory,
-            "search": args.search,
-        });
+        let mut out = args.region.json_head(&input);
+        merge(&mut out, json!({"search": args.search}));
         merge(&mut out, tuned_json(&tuned));
         merge(&mut out, json!({"drive_limits": limits.to_json()}));
         let certificate = match &certificate {
@@ -185,14 +181,11 @@ fn run_practical(args: &TuneArgs, input: &DesignInput) -> ExitCode {
         return fail(message, 1);
     }
     if args.json {
-        let mut out = json!({
-            "robot": input.robot.name,
-            "task": input.space.to_string(),
-            "trajectory": args.region.trajectory,
-            "practical": true,
-            "step": args.step,
-            "bandwidth_hz": args.bandwidth,
-        });
+        let mut out = args.region.json_head(input);
+        merge(
+            &mut out,
+            json!({"practical": true, "step": args.step, "bandwidth_hz": args.bandwidth}),
+        );
         merge(&mut out, design.to_json());
         println!("{out}");
     } else {
@@ -212,24 +205,13 @@ fn check_ranges(args: &TuneArgs) -> Result<(), String> {
     {
         return Err(format!("--z0 {z0} must be >= 0"));
     }
-    if !(args.bandwidth > 0.0 && args.bandwidth.is_finite()) {
-        return Err(format!(
-            "--bandwidth {} must be a frequency > 0 (Hz)",
-            args.bandwidth
-        ));
+    positive("bandwidth", args.bandwidth, " a frequency", " (Hz)")?;
+    positive("step", args.step, "", " (s)")?;
+    if let Some(stop) = args.stop {
+        positive("stop", stop, "", " (s)")?;
     }
-    if !(args.step > 0.0 && args.step.is_finite()) {
-        return Err(format!("--step {} must be > 0 (s)", args.step));
-    }
-    if let Some(stop) = args.stop
-        && !(stop > 0.0 && stop.is_finite())
-    {
-        return Err(format!("--stop {stop} must be > 0 (s)"));
-    }
-    if let Some(kp) = args.kp
-        && !(kp > 0.0 && kp.is_finite())
-    {
-        return Err(format!("--kp {kp} must be > 0"));
+    if let Some(kp) = args.kp {
+        positive("kp", kp, "", "")?;
     }
     if !(args.ki_fraction > 0.0 && args.ki_fraction < 1.0) {
         return Err(format!(
@@ -237,10 +219,8 @@ fn check_ranges(args: &TuneArgs) -> Result<(), String> {
             args.ki_fraction
         ));
     }
-    if let Some(k) = args.task_gain
-        && !(k > 0.0 && k.is_finite())
-    {
-        return Err(format!("--K {k} must be > 0"));
+    if let Some(k) = args.task_gain {
+        positive("K", k, "", "")?;
     }
     if !(args.theta > 0.0 && args.theta < 1.0) {
         return Err(format!(

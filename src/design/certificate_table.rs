@@ -130,7 +130,7 @@ impl RegionCertificate {
         out.push_str("bounds (section 3), each the largest found over the region\n");
         let square = bounds.null_space == NullSpace::Square;
         for &b in &Bound::ALL {
-            if square && matches!(b, Bound::FreeGravity | Bound::FreeColumns) {
+            if square && b.of_free_joints() {
                 continue;
             }
             let e = bounds.extreme(b);

@@ -49,6 +49,19 @@ fn error(e: impl std::fmt::Display) -> String {
 }
 
 /// Draws the lines, the horizontal bounds and the legend on a chart.
+/// The legend of a panel's labelled series.
+fn draw_legend<'a, Y: Ranged<ValueType = f64>>(
+    chart: &mut ChartContext<'a, BitMapBackend<'a>, Cartesian2d<RangedCoordf64, Y>>,
+) -> Result<(), String> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font((FONT, 13))
+        .draw()
+        .map_err(error)
+}
+
 fn draw_lines<'a, Y: Ranged<ValueType = f64>>(
     chart: &mut ChartContext<'a, BitMapBackend<'a>, Cartesian2d<RangedCoordf64, Y>>,
     lines: &[(String, Vec<(f64, f64)>)],
@@ -79,13 +92,7 @@ fn draw_lines<'a, Y: Ranged<ValueType = f64>>(
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
         }
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font((FONT, 13))
-        .draw()
-        .map_err(error)
+    draw_legend(chart)
 }
 
 /// A horizontal line across a panel (a bound of the guarantee, a torque limit); without a
@@ -226,13 +233,7 @@ fn path_panel(area: &Area, recorder: &Recorder, actual: &[usize], desired: &[usi
             .label(label)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font((FONT, 13))
-        .draw()
-        .map_err(error)
+    draw_legend(&mut chart)
 }
 
 pub fn plot(

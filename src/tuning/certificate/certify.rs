@@ -219,30 +219,6 @@ impl fmt::Display for CertificateError {
 
 impl std::error::Error for CertificateError {}
 
-/// The bounds the comparison system reads, checked finite.
-const USED: [Bound; 20] = [
-    Bound::MassMax,
-    Bound::Jacobian,
-    Bound::Gravity,
-    Bound::GravityRate,
-    Bound::NominalGravityRate,
-    Bound::GravityRateGain,
-    Bound::PseudoInverseRate,
-    Bound::NominalPseudoInverseRate,
-    Bound::ProjectedTaskGain,
-    Bound::PseudoInverseGain,
-    Bound::Christoffel,
-    Bound::NominalChristoffel,
-    Bound::NominalTorque,
-    Bound::NominalTaskTorque,
-    Bound::TorqueGain,
-    Bound::TaskTorqueGain,
-    Bound::TorqueQuadratic,
-    Bound::TaskTorqueQuadratic,
-    Bound::TorqueRate,
-    Bound::TorqueSlope,
-];
-
 /// Checks the gains against the bounds; the drive's spread.
 fn check(
     bounds: &CertificateBounds,
@@ -300,7 +276,8 @@ fn check(
             largest_column: largest_column.clone(),
         });
     }
-    for bound in USED {
+    // The comparison system reads every bound but the free joints'.
+    for bound in Bound::ALL.into_iter().filter(|b| !b.of_free_joints()) {
         let extreme = bounds.extreme(bound);
         if !extreme.value.is_finite() {
             return Err(CertificateError::InfiniteBound {

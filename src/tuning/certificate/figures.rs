@@ -93,6 +93,11 @@ impl Bound {
     ];
     pub const COUNT: usize = Bound::ALL.len();
 
+    /// A bound of the joints a redundant task does not move (n > m only).
+    pub fn of_free_joints(self) -> bool {
+        matches!(self, Bound::FreeGravity | Bound::FreeColumns)
+    }
+
     /// The doc's symbol, as a JSON key.
     pub fn symbol(self) -> &'static str {
         match self {
