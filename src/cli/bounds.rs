@@ -2,7 +2,7 @@
 //! joint configurations a task visits. Also the region options `tune` and `certificate`
 //! share with it.
 
-use super::progress_bar::TerminalProgress;
+use super::progress_bar::with_progress;
 use super::{Numbers, RobotArgs, fail, parse_vector, refuse};
 use robofmu::design::{DesignInput, InputError, bounds_json, bounds_table, merge};
 use robofmu::kinematics::TaskSpace;
@@ -68,17 +68,17 @@ pub fn run(args: &BoundsArgs) -> ExitCode {
         Ok(input) => input,
         Err(e) => return refuse(e),
     };
-    let mut progress = TerminalProgress::new();
-    let bounds = region_bounds(
-        &input.robot,
-        input.space,
-        &input.trajectory,
-        input.tube,
-        &input.q0,
-        &Sampling::default(),
-        &mut progress,
-    );
-    drop(progress);
+    let bounds = with_progress(|progress| {
+        region_bounds(
+            &input.robot,
+            input.space,
+            &input.trajectory,
+            input.tube,
+            &input.q0,
+            &Sampling::default(),
+            progress,
+        )
+    });
     let bounds = match bounds {
         Ok(bounds) => bounds,
         Err(e) => return fail(e, 1),

@@ -3,7 +3,7 @@
 //! bounds at given gains and the least gamma for a target c.
 
 use super::bounds::RegionArgs;
-use super::progress_bar::TerminalProgress;
+use super::progress_bar::with_progress;
 use super::{Numbers, USAGE_ERROR, fail, parse_vector, positive, refuse};
 use robofmu::design::{CertificateRequest, FREE_JOINT_BOX, RegionCertificate, merge};
 use robofmu::tuning::certificate::GainPattern;
@@ -105,9 +105,7 @@ pub fn run(args: &CertificateArgs) -> ExitCode {
         z0: args.z0,
         target: args.c,
     };
-    let mut progress = TerminalProgress::new();
-    let certificate = RegionCertificate::compute(&input, &request, &mut progress);
-    drop(progress);
+    let certificate = with_progress(|progress| RegionCertificate::compute(&input, &request, progress));
     let certificate = match certificate {
         Ok(certificate) => certificate,
         Err(e) => return fail(e, 1),

@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 
 /// A progress bar on stderr, shown only when stdout is a terminal and the run has
 /// taken more than a second (quick runs and scripts see nothing).
-pub struct TerminalProgress {
+struct TerminalProgress {
     bar: ProgressBar,
     started: Instant,
     interactive: bool,
@@ -16,8 +16,13 @@ pub struct TerminalProgress {
 
 const SHOW_AFTER: Duration = Duration::from_secs(1);
 
+/// Runs `work` with a progress bar, cleared when it is done.
+pub fn with_progress<T>(work: impl FnOnce(&mut dyn Progress) -> T) -> T {
+    work(&mut TerminalProgress::new())
+}
+
 impl TerminalProgress {
-    pub fn new() -> Self {
+    fn new() -> Self {
         let bar = ProgressBar::hidden();
         bar.set_style(
             ProgressStyle::with_template("{msg} [{bar:30}] {percent}% ({elapsed})")

@@ -1,6 +1,6 @@
 //! `robofmu simulate`: runs an SSP system of FMI 2.0 Co-Simulation FMUs.
 
-use super::progress_bar::TerminalProgress;
+use super::progress_bar::with_progress;
 use super::{USAGE_ERROR, fail};
 use robofmu::design::read_design;
 use robofmu::master::{Extremes, Report, Request, Scheme, plot, simulate};
@@ -85,9 +85,7 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
         record_every: (args.csv.is_some() || args.plot.is_some()).then_some(args.record_every),
         settle: args.settle,
     };
-    let mut progress = TerminalProgress::new();
-    let report = simulate(&request, &mut progress);
-    drop(progress);
+    let report = with_progress(|progress| simulate(&request, progress));
     let report = match report {
         Ok(report) => report,
         Err(message) => return fail(message, 1),

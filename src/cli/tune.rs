@@ -2,7 +2,7 @@
 //! paper's tuning procedure, corrected as the README lists, inside a self-consistency loop).
 
 use super::bounds::RegionArgs;
-use super::progress_bar::TerminalProgress;
+use super::progress_bar::with_progress;
 use super::{USAGE_ERROR, fail, positive, refuse};
 use robofmu::design::{
     DesignInput, DriveLimits, merge, paper_certificate, paper_design_file, practical, rounds_table,
@@ -100,9 +100,7 @@ pub fn run(args: &TuneArgs) -> ExitCode {
             theta: args.theta,
         })
     };
-    let mut progress = TerminalProgress::new();
-    let tuned = tune_paper(&input, z0, gains, &mut progress);
-    drop(progress);
+    let tuned = with_progress(|progress| tune_paper(&input, z0, gains, progress));
     let tuned = match tuned {
         Ok(tuned) => tuned,
         Err(e) => {
@@ -116,9 +114,7 @@ pub fn run(args: &TuneArgs) -> ExitCode {
             return fail(message, 1);
         }
     }
-    let mut progress = TerminalProgress::new();
-    let certificate = paper_certificate(&input, &tuned, z0, &mut progress);
-    drop(progress);
+    let certificate = with_progress(|progress| paper_certificate(&input, &tuned, z0, progress));
     let limits = DriveLimits::of(&input.robot, &tuned, args.bandwidth);
     if args.json {
         let mut out = args.region.json_head(&input);
@@ -155,15 +151,9 @@ pub fn run(args: &TuneArgs) -> ExitCode {
 }
 
 fn run_practical(args: &TuneArgs, input: &DesignInput) -> ExitCode {
-    let mut progress = TerminalProgress::new();
-    let design = practical(
-        input,
-        args.z0.unwrap_or(0.0),
-        args.step,
-        args.bandwidth,
-        &mut progress,
-    );
-    drop(progress);
+    let design = with_progress(|progress| {
+        practical(input, args.z0.unwrap_or(0.0), args.step, args.bandwidth, progress)
+    });
     let mut design = match design {
         Ok(design) => design,
         Err(message) => return fail(message, 1),
@@ -213,20 +203,18 @@ fn check_ranges(args: &TuneArgs) -> Result<(), String> {
     if let Some(kp) = args.kp {
         positive("kp", kp, "", "")?;
     }
-    if !(args.ki_fraction > 0.0 && args.ki_fraction < 1.0) {
-        return Err(format!(
-            "--ki-fraction {} must be in (0, 1): (40) ki < ki_max is strict",
-            args.ki_fraction
-        ));
-    }
+    fraction("ki-fraction", args.ki_fraction, "(40) ki < ki_max is strict")?;
     if let Some(k) = args.task_gain {
         positive("K", k, "", "")?;
     }
-    if !(args.theta > 0.0 && args.theta < 1.0) {
-        return Err(format!(
-            "--theta {} must be in (0, 1): (57) needs 0 < eps < lambda3 / s2",
-            args.theta
-        ));
+    fraction("theta", args.theta, "(57) needs 0 < eps < lambda3 / s2")
+}
+
+/// Err unless the value of `--flag` is in (0, 1), which `why` needs.
+fn fraction(flag: &str, value: f64, why: &str) -> Result<(), String> {
+    if value > 0.0 && value < 1.0 {
+        Ok(())
+    } else {
+        Err(format!("--{flag} {value} must be in (0, 1): {why}"))
     }
-    Ok(())
 }
