@@ -9,7 +9,7 @@ mod fmu;
 use criterion::{Criterion, criterion_group, criterion_main};
 use fmu::{Unpacked, hot_path};
 use robofmu::Robot;
-use robofmu::fmus::UnitKind;
+use robofmu::contract::UnitKind;
 use robofmu::kinematics::TaskSpace;
 use std::hint::black_box;
 

@@ -4,15 +4,13 @@
 //! The model ([`Robot`], immutable) and the algorithms' buffers ([`Workspace`],
 //! preallocated) are split as in Pinocchio; every algorithm is a free function.
 
+pub mod contract;
 pub mod control;
 pub mod defaults;
-pub mod design_file;
 pub mod dynamics;
-pub mod export_settings;
 pub mod fmi2;
 pub mod fmus;
 pub mod kinematics;
-pub mod loop_parameters;
 pub mod model;
 pub mod package;
 mod serde_float;
@@ -20,6 +18,7 @@ pub mod spatial;
 pub mod ssp;
 pub mod tuning;
 pub mod workspace;
+pub mod xml_tree;
 
 pub use model::Robot;
 pub use workspace::Workspace;

@@ -6,8 +6,8 @@ mod common;
 use common::fmu::{Unpacked, log_of, set_scalar_gains, vrs};
 use common::repo_path;
 use robofmu::Robot;
+use robofmu::contract::UnitKind;
 use robofmu::fmi2::types::Status;
-use robofmu::fmus::UnitKind;
 use robofmu::kinematics::TaskSpace;
 
 fn export(path: &str, task: TaskSpace, tag: &str) -> (Robot, Unpacked) {

@@ -7,10 +7,10 @@ use common::repo_path;
 use nalgebra::{DMatrix, DVector};
 use robofmu::Robot;
 use robofmu::Workspace;
+use robofmu::contract::UnitKind;
 use robofmu::dynamics::gravity;
 use robofmu::fmi2::types::{FmuState, Status};
 use robofmu::fmi2::*;
-use robofmu::fmus::UnitKind;
 use robofmu::kinematics::{TaskKinematics, TaskSpace};
 use std::ffi::CString;
 

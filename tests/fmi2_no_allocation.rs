@@ -6,8 +6,8 @@ mod common;
 use common::counting_allocator::{Counting, allocations};
 use common::fmu::{Unpacked, hot_path};
 use robofmu::Robot;
+use robofmu::contract::UnitKind;
 use robofmu::fmi2::types::Status;
-use robofmu::fmus::UnitKind;
 use robofmu::kinematics::TaskSpace;
 
 #[global_allocator]

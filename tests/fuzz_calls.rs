@@ -16,9 +16,9 @@ use common::fmu::{Slave, Unpacked, log_of};
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 use robofmu::Robot;
+use robofmu::contract::UnitKind;
 use robofmu::fmi2::types::{FmuState, Status};
 use robofmu::fmi2::*;
-use robofmu::fmus::UnitKind;
 use robofmu::kinematics::TaskSpace;
 
 /// The FMI 2.0 Co-Simulation states (section 4.2.4).

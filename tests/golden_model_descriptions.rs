@@ -3,12 +3,11 @@
 //! ROBOFMU_BLESS=1.
 
 use robofmu::Robot;
+use robofmu::contract::{DEFAULT_STEP_SIZE, ExportSettings, UnitKind, identifier};
 use robofmu::defaults::loop_defaults;
-use robofmu::export_settings::{ExportSettings, identifier};
-use robofmu::fmus::{DEFAULT_STEP_SIZE, UnitKind};
+use robofmu::fmus::describe;
 use robofmu::kinematics::TaskSpace;
 use robofmu::model::DEFAULT_ROBOT_URDF;
-use robofmu::package::describe;
 use std::path::Path;
 
 #[test]

@@ -8,8 +8,8 @@ mod common;
 use common::fmu::{Slave, Unpacked, log_of, vrs};
 use common::repo_path;
 use robofmu::Robot;
+use robofmu::contract::UnitKind;
 use robofmu::fmi2::types::Status;
-use robofmu::fmus::UnitKind;
 use robofmu::kinematics::TaskSpace;
 use sha2::{Digest, Sha256};
 

@@ -6,8 +6,8 @@ mod common;
 
 use common::fmu::{Unpacked, log_of, vrs};
 use robofmu::Robot;
+use robofmu::contract::UnitKind;
 use robofmu::fmi2::types::Status;
-use robofmu::fmus::UnitKind;
 use robofmu::kinematics::TaskSpace;
 
 const MASS: f64 = 2.5;

@@ -1,11 +1,10 @@
 //! The files a closed loop is described by: SystemStructure.ssd and .ssv (written and
 //! read back), the loop parameters as the units' start values, and design.json.
 
+use robofmu::contract::{
+    DesignFile, DesignTarget, DriveGains, Guarantee, LOOP_UNITS, LoopParameters, Start, UnitKind,
+};
 use robofmu::control::trajectory::Trajectory;
-use robofmu::design_file::{DesignFile, DesignTarget, Guarantee};
-use robofmu::fmus::UnitKind;
-use robofmu::fmus::variables::Start;
-use robofmu::loop_parameters::{DriveGains, LOOP_UNITS, LoopParameters};
 use robofmu::ssp::{
     ClosedLoop, Component, Connection, Connector, ConnectorKind, Experiment, LinearTransformation, Parameter,
     ParameterSet, Role, Signal, SystemDescription, read_parameter_set, read_system, write_parameter_set,

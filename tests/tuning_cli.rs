@@ -4,9 +4,9 @@
 
 mod tuning_cases;
 
-use robofmu::design_file::DesignFile;
+use robofmu::contract::DesignFile;
+use robofmu::contract::sha256_hex;
 use robofmu::dynamics::gravity;
-use robofmu::export_settings::sha256_hex;
 use robofmu::kinematics::{TaskKinematics, TaskSpace};
 use robofmu::{Robot, Workspace};
 use serde_json::Value;

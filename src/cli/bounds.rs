@@ -5,9 +5,9 @@
 use super::{LoadedRobot, Numbers, RobotArgs, USAGE_ERROR, fail, parse_vector};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use robofmu::Robot;
+use robofmu::contract::DEFAULT_STEP_SIZE;
 use robofmu::control::trajectory::Trajectory;
 use robofmu::defaults::loop_defaults;
-use robofmu::fmus::DEFAULT_STEP_SIZE;
 use robofmu::kinematics::TaskSpace;
 use robofmu::tuning::{Extreme, Progress, RegionBounds, Sampling, region_bounds};
 use serde_json::{Value, json};

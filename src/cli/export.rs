@@ -3,14 +3,15 @@
 
 use super::{LoadedRobot, Numbers, RobotArgs, USAGE_ERROR, fail, parse_vector};
 use robofmu::Robot;
+use robofmu::contract::LoopParameters;
+use robofmu::contract::{DEFAULT_STEP_SIZE, UnitKind};
+use robofmu::contract::{DesignFile, DesignTarget, Guarantee};
+use robofmu::contract::{ExportSettings, identifier};
 use robofmu::defaults::{LoopDefaults, PERIOD, StepLimits, loop_defaults};
-use robofmu::design_file::{DesignFile, DesignTarget, Guarantee};
-use robofmu::export_settings::{ExportSettings, identifier};
-use robofmu::fmus::{DEFAULT_STEP_SIZE, RK4_FRICTION_MARGIN, UnitKind, friction_substep};
+use robofmu::fmus::{RK4_FRICTION_MARGIN, describe, friction_substep};
 use robofmu::kinematics::TaskSpace;
-use robofmu::loop_parameters::LoopParameters;
 use robofmu::package::{
-    FmuArchive, PLATFORMS, PackagedUnit, Plant, PlatformLibrary, SystemSource, describe, export_system,
+    FmuArchive, PLATFORMS, PackagedUnit, Plant, PlatformLibrary, SystemSource, export_system,
     read_platform_binary, write_fmu,
 };
 use robofmu::workspace::Workspace;

@@ -15,11 +15,11 @@ use super::certificate::{Beside, certificate_json};
 use super::export::{ClosedLoopExport, default_stop_time, read_library};
 use super::tune::start_on_trajectory;
 use crate::master::{self, Scheme, Tracking};
+use robofmu::contract::identifier;
+use robofmu::contract::{DesignFile, DesignTarget};
+use robofmu::contract::{DriveGains, LoopParameters};
 use robofmu::defaults::{DriveDefaults, StepLimits, drive_defaults};
-use robofmu::design_file::{DesignFile, DesignTarget};
 use robofmu::dynamics::gravity;
-use robofmu::export_settings::identifier;
-use robofmu::loop_parameters::{DriveGains, LoopParameters};
 use robofmu::package::PlatformLibrary;
 use robofmu::tuning::certificate::GainPattern;
 use robofmu::tuning::{

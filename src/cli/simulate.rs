@@ -3,7 +3,7 @@
 use super::{USAGE_ERROR, fail};
 use crate::master::{Extremes, Report, Request, Scheme, Tracking, plot, simulate};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use robofmu::design_file::DesignFile;
+use robofmu::contract::DesignFile;
 use serde_json::{Value, json};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};

@@ -9,10 +9,10 @@ use super::practical::practical;
 use super::{USAGE_ERROR, fail};
 use nalgebra::DVector;
 use robofmu::Workspace;
-use robofmu::design_file::{DesignFile, DesignTarget, Guarantee};
+use robofmu::contract::{DesignFile, DesignTarget, Guarantee};
+use robofmu::contract::{DriveGains, LoopParameters};
 use robofmu::dynamics::gravity;
 use robofmu::kinematics::InverseKinematics;
-use robofmu::loop_parameters::{DriveGains, LoopParameters};
 use robofmu::tuning::certificate::GainPattern;
 use robofmu::tuning::{
     ETA_PRIME_FACTOR, GainChoice, GainRequest, PseudoInverseRateForm, Round, Sampling, TuneProblem, Tuned,

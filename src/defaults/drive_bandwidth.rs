@@ -10,8 +10,8 @@
 //! [`super::StepLimits`] computes the coupled limit.
 
 use super::StepLimits;
+use crate::contract::DriveGains;
 use crate::dynamics::{crba, gravity};
-use crate::loop_parameters::DriveGains;
 use crate::model::Robot;
 use crate::workspace::Workspace;
 use nalgebra::{DMatrix, DVector};

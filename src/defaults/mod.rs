@@ -14,8 +14,8 @@ pub use ready_pose::{Conditioning, chain_length, joint_range, ready_pose_candida
 pub use start_circle::{PERIOD, RADII, circle, start_circle};
 pub use step_limit::StepLimits;
 
+use crate::contract::LoopParameters;
 use crate::kinematics::TaskSpace;
-use crate::loop_parameters::LoopParameters;
 use crate::model::Robot;
 use crate::workspace::Workspace;
 use std::fmt;

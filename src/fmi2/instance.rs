@@ -6,8 +6,8 @@ use super::resources::load_unit;
 use super::snapshot::{Owner, Snapshot};
 use super::state_machine::{Call, State};
 use super::types::{CallbackFunctions, Status};
+use crate::contract::{Access, Causality, LOG_CATEGORIES, Settable, ValueType, Values, Variable};
 use crate::fmus::Unit;
-use crate::fmus::variables::{Access, Causality, Settable, ValueType, Values, Variable};
 use std::ffi::CString;
 use std::fmt;
 
@@ -152,7 +152,7 @@ impl Instance {
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> CallResult {
-        let names: Vec<&str> = super::logger::CATEGORIES.iter().map(|c| c.0).collect();
+        let names: Vec<&str> = LOG_CATEGORIES.iter().map(|c| c.0).collect();
         let mut enabled = [categories.is_empty(); 4];
         for category in categories {
             let k = names.iter().position(|n| n == category).ok_or_else(|| {

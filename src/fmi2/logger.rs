@@ -2,25 +2,15 @@
 //! categories, always through a "%s" format so a message is never a format string.
 
 use super::types::{CallbackFunctions, Status};
+use crate::contract::LOG_CATEGORIES;
 use std::ffi::CString;
 use std::fmt;
-
-/// The categories declared in modelDescription.xml, in order.
-pub const CATEGORIES: [(&str, &str); 4] = [
-    ("logStatusError", "errors: the call failed and why"),
-    (
-        "logStatusWarning",
-        "warnings: singularities, joint limits, clipped values",
-    ),
-    ("logEvents", "state changes of the instance"),
-    ("logAll", "everything"),
-];
 
 pub struct Logger {
     pub instance_name: CString,
     pub callbacks: CallbackFunctions,
     pub logging_on: bool,
-    pub enabled: [bool; CATEGORIES.len()],
+    pub enabled: [bool; LOG_CATEGORIES.len()],
 }
 
 impl Logger {
@@ -32,7 +22,7 @@ impl Logger {
             return;
         };
         let text = CString::new(message.to_string().replace('\0', " ")).expect("NULs replaced");
-        let category = CString::new(CATEGORIES[category].0).expect("no NUL");
+        let category = CString::new(LOG_CATEGORIES[category].0).expect("no NUL");
         // SAFETY: a logger supplied at instantiation, called with valid C strings.
         unsafe {
             logger(

@@ -9,11 +9,6 @@ mod snapshot;
 mod state_machine;
 pub mod types;
 
-/// The log categories every FMU declares: (name, description).
-pub fn logger_categories() -> &'static [(&'static str, &'static str)] {
-    &logger::CATEGORIES
-}
-
 use instance::{CallResult, Instance};
 use logger::Logger;
 use snapshot::Snapshot;
@@ -22,7 +17,7 @@ use std::ffi::{CStr, c_char, c_int};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use types::*;
 
-use crate::fmus::variables::{Access, ValueType};
+use crate::contract::{Access, ValueType};
 
 thread_local! {
     /// This thread is inside an FMI call, whose panic becomes fmi2Fatal and a log line.

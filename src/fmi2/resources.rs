@@ -1,8 +1,7 @@
 //! Loading the unit an FMU is from its `resources/` folder.
 
-use crate::export_settings::{SETTINGS_FILE, URDF_FILE};
-use crate::fmus::{Unit, UnitKind};
-use crate::package::check_resources;
+use crate::contract::{SETTINGS_FILE, URDF_FILE, UnitKind};
+use crate::fmus::{LoadedUnit, Unit, load};
 use std::path::PathBuf;
 
 /// The folder named by `fmuResourceLocation`, a percent-encoded `file:` URI
@@ -24,11 +23,6 @@ pub fn load_unit(uri: &str, guid: &str) -> Result<(Box<dyn Unit>, UnitKind), Str
         let path = dir.join(name);
         std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))
     };
-    let checked = check_resources(&read(SETTINGS_FILE)?, &read(URDF_FILE)?, guid)?;
-    let settings = checked.settings;
-    let task = settings.task.parse()?;
-    Ok((
-        settings.unit.build(checked.robot, task, &settings.parameters),
-        settings.unit,
-    ))
+    let LoadedUnit { unit, settings, .. } = load(&read(SETTINGS_FILE)?, &read(URDF_FILE)?, guid)?;
+    Ok((unit, settings.unit))
 }

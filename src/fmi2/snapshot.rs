@@ -11,8 +11,7 @@
 //! of everything before.
 
 use super::state_machine::State;
-use crate::fmus::UnitKind;
-use crate::fmus::variables::Values;
+use crate::contract::{UnitKind, Values};
 use sha2::{Digest, Sha256};
 
 const MAGIC: &[u8; 8] = b"robofmu\0";

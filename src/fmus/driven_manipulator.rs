@@ -1,10 +1,12 @@
 use super::pi_gains::PiGains;
 use super::plant_state::{MAX_SUBSTEPS, PlantState};
 use super::torque_limit::TorqueLimit;
-use super::variables::{Causality, Spec, Values, Variability, VariableTable};
-use super::{Log, Quantity, Unit, joint_vector, signal};
+use super::{Log, Unit};
+use crate::contract::signals::{
+    DRIVE_TAU, LIMIT_DRIVE_TORQUE, MAX_ROS2_STEP, NEXT_SUBSTEP, TOLERANCE, V_ERR, VD, XI,
+};
+use crate::contract::{LoopParameters, TableBuilder, Values, VariableTable};
 use crate::dynamics::{aba, crba};
-use crate::loop_parameters::LoopParameters;
 use crate::model::Robot;
 use crate::workspace::Workspace;
 use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
@@ -194,63 +196,24 @@ impl DriveSystem {
 impl DrivenManipulator {
     pub fn new(robot: Robot, defaults: &LoopParameters) -> Self {
         let n = robot.dof();
-        let mut t = VariableTable::default();
-        let r = &robot;
-        use Causality::*;
-        let vd = joint_vector(
-            &mut t,
-            r,
-            Quantity::Velocity,
-            signal("vd", "desired joint velocity", Input),
-        );
+        let mut t = TableBuilder::new(Some(&robot), None);
+        let vd = t.zeros(&VD.input());
         let plant = PlantState::declare(
             &mut t,
-            r,
             defaults,
+            &LIMIT_DRIVE_TORQUE,
+            &MAX_ROS2_STEP,
             DEFAULT_MAX_STEP,
-            "ROS2",
-            "clip the drive torque tau to +-tau_max with anti-windup",
         );
-        let tau = joint_vector(
-            &mut t,
-            r,
-            Quantity::Effort,
-            signal("tau", "drive torque (force)", Output),
-        );
-        let v_err = joint_vector(
-            &mut t,
-            r,
-            Quantity::Velocity,
-            signal("v_err", "velocity error vd - qd", Output),
-        );
-        let xi = joint_vector(
-            &mut t,
-            r,
-            Quantity::Position,
-            signal("xi", "integral of the velocity error", Local),
-        );
-        let gains = PiGains::declare(&mut t, &robot, &defaults.drive);
-        let tolerance = t.real_scalar(
-            Spec {
-                name: "tolerance",
-                description: "local error tolerance of an internal ROS2 step, relative to 1 + |y| (0: fixed steps of max_step)",
-                causality: Parameter,
-                variability: Variability::Fixed,
-            },
-            DEFAULT_TOLERANCE,
-            None,
-        );
-        let next_substep = t.real_scalar(
-            signal(
-                "next_substep",
-                "the internal step the next communication step starts with",
-                Local,
-            ),
-            DEFAULT_MAX_STEP,
-            Some("s"),
-        );
+        let tau = t.zeros(&DRIVE_TAU);
+        let v_err = t.zeros(&V_ERR);
+        let xi = t.zeros(&XI);
+        let gains = PiGains::declare(&mut t, &defaults.drive);
+        let tolerance = t.real(&TOLERANCE, DEFAULT_TOLERANCE);
+        let next_substep = t.real(&NEXT_SUBSTEP, DEFAULT_MAX_STEP);
         t.depends(&tau, &[&vd]);
         t.depends(&v_err, &[&vd]);
+        let table = t.finish();
         let vector = || DVector::zeros(n);
         let triple = || [vector(), vector(), vector()];
         let scratch = Scratch {
@@ -274,7 +237,7 @@ impl DrivenManipulator {
         };
         let ws = Workspace::new(&robot);
         DrivenManipulator {
-            table: t,
+            table,
             robot,
             ws,
             vd,

@@ -1,8 +1,8 @@
 use super::plant_state::PlantState;
-use super::variables::{Causality, Spec, Values, Variability, VariableTable};
-use super::{Log, Quantity, Unit, joint_vector};
+use super::{Log, Unit};
+use crate::contract::signals::{LIMIT_INPUT_TORQUE, MAX_RK4_STEP, TAU};
+use crate::contract::{LoopParameters, TableBuilder, Values, VariableTable};
 use crate::dynamics::{aba, crba};
-use crate::loop_parameters::LoopParameters;
 use crate::model::Robot;
 use crate::workspace::Workspace;
 use nalgebra::{DMatrix, DVector};
@@ -43,27 +43,10 @@ struct RungeKutta {
 impl Manipulator {
     pub fn new(robot: Robot, defaults: &LoopParameters) -> Self {
         let n = robot.dof();
-        let mut t = VariableTable::default();
-        let r = &robot;
-        let tau = joint_vector(
-            &mut t,
-            r,
-            Quantity::Effort,
-            Spec {
-                name: "tau",
-                description: "joint torque (force)",
-                causality: Causality::Input,
-                variability: Variability::Continuous,
-            },
-        );
-        let plant = PlantState::declare(
-            &mut t,
-            r,
-            defaults,
-            1e-3,
-            "RK4",
-            "clip the input tau to +-tau_max (the drive's limit)",
-        );
+        let mut t = TableBuilder::new(Some(&robot), None);
+        let tau = t.zeros(&TAU.input());
+        let plant = PlantState::declare(&mut t, defaults, &LIMIT_INPUT_TORQUE, &MAX_RK4_STEP, 1e-3);
+        let table = t.finish();
         let zeros = || DVector::zeros(n);
         let stages = RungeKutta {
             q: zeros(),
@@ -75,7 +58,7 @@ impl Manipulator {
         };
         let ws = Workspace::new(&robot);
         Manipulator {
-            table: t,
+            table,
             robot,
             ws,
             tau,

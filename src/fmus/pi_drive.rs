@@ -1,8 +1,8 @@
 use super::pi_gains::PiGains;
 use super::torque_limit::TorqueLimit;
-use super::variables::{Causality, Values, VariableTable};
-use super::{Log, Quantity, Unit, joint_vector, signal};
-use crate::loop_parameters::DriveGains;
+use super::{Log, Unit};
+use crate::contract::signals::{LIMIT_TORQUE, MEASURED_QD, TAU, V_ERR, VD, XI};
+use crate::contract::{DriveGains, TableBuilder, Values, VariableTable};
 use crate::model::Robot;
 use std::ops::Range;
 
@@ -25,46 +25,19 @@ pub struct PiDrive {
 
 impl PiDrive {
     pub fn new(robot: &Robot, defaults: &DriveGains) -> Self {
-        let n = robot.dof();
-        let mut t = VariableTable::default();
-        use Causality::*;
-        let vd = joint_vector(
-            &mut t,
-            robot,
-            Quantity::Velocity,
-            signal("vd", "desired joint velocity", Input),
-        );
-        let qd = joint_vector(
-            &mut t,
-            robot,
-            Quantity::Velocity,
-            signal("qd", "measured joint velocity", Input),
-        );
-        let tau = joint_vector(
-            &mut t,
-            robot,
-            Quantity::Effort,
-            signal("tau", "joint torque (force)", Output),
-        );
-        let v_err = joint_vector(
-            &mut t,
-            robot,
-            Quantity::Velocity,
-            signal("v_err", "velocity error vd - qd", Output),
-        );
-        let xi = joint_vector(
-            &mut t,
-            robot,
-            Quantity::Position,
-            signal("xi", "integral of the velocity error", Local),
-        );
-        let gains = PiGains::declare(&mut t, robot, defaults);
-        let limit = TorqueLimit::declare(&mut t, robot, "clip tau to +-tau_max with anti-windup");
+        let mut t = TableBuilder::new(Some(robot), None);
+        let vd = t.zeros(&VD.input());
+        let qd = t.zeros(&MEASURED_QD);
+        let tau = t.zeros(&TAU);
+        let v_err = t.zeros(&V_ERR);
+        let xi = t.zeros(&XI);
+        let gains = PiGains::declare(&mut t, defaults);
+        let limit = TorqueLimit::declare(&mut t, &LIMIT_TORQUE);
         t.depends(&tau, &[&vd, &qd]);
         t.depends(&v_err, &[&vd, &qd]);
         PiDrive {
-            table: t,
-            n,
+            table: t.finish(),
+            n: robot.dof(),
             vd,
             qd,
             tau,

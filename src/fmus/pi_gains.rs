@@ -3,10 +3,8 @@
 //! Kp_i = kp_i + gamma_i, Ki_i = ki_i + alpha_i gamma_i with alpha_i = ki_i / kp_i.
 //! Equal entries are the paper's scalar case.
 
-use super::variables::{Causality, Spec, Values, Variability, VariableTable};
-use super::{Gain, Quantity, joint_gain_unit, joint_unit, name_joints};
-use crate::loop_parameters::{DriveGains, pi_totals};
-use crate::model::Robot;
+use crate::contract::signals::{GAMMA, KI, KP, XI0};
+use crate::contract::{DriveGains, TableBuilder, Values, pi_totals};
 use std::ops::Range;
 
 pub struct PiGains {
@@ -18,52 +16,13 @@ pub struct PiGains {
 }
 
 impl PiGains {
-    pub fn declare(t: &mut VariableTable, robot: &Robot, defaults: &DriveGains) -> Self {
-        let n = robot.dof();
-        let tunable = |name, description| Spec {
-            name,
-            description,
-            causality: Causality::Parameter,
-            variability: Variability::Tunable,
-        };
-        let mut gain = |spec, values: &[f64], gain| {
-            let vrs = t.real_vector(spec, n, |i| values[i], |i| Some(joint_gain_unit(robot, i, gain)));
-            name_joints(t, robot, &vrs);
-            vrs
-        };
-        let kp = gain(
-            tunable("kp", "proportional velocity gain kp (> 0)"),
-            &defaults.kp,
-            Gain::Proportional,
-        );
-        let ki = gain(
-            tunable("ki", "integral velocity gain ki (>= 0); alpha = ki / kp"),
-            &defaults.ki,
-            Gain::Integral,
-        );
-        let gamma = gain(
-            tunable("gamma", "high-gain part gamma (>= 0), added to kp and alpha kp"),
-            &defaults.gamma,
-            Gain::Proportional,
-        );
-        let xi0 = t.real_vector(
-            Spec {
-                name: "xi0",
-                description: "initial integral state (g(q0) / Ki holds the arm against gravity)",
-                causality: Causality::Parameter,
-                variability: Variability::Fixed,
-            },
-            n,
-            |i| defaults.xi0[i],
-            |i| Some(joint_unit(robot, i, Quantity::Position)),
-        );
-        name_joints(t, robot, &xi0);
+    pub fn declare(t: &mut TableBuilder, defaults: &DriveGains) -> Self {
         PiGains {
-            kp,
-            ki,
-            gamma,
-            xi0,
-            joints: robot.joints.iter().map(|j| j.name.clone()).collect(),
+            kp: t.reals(&KP, |i| defaults.kp[i]),
+            ki: t.reals(&KI, |i| defaults.ki[i]),
+            gamma: t.reals(&GAMMA, |i| defaults.gamma[i]),
+            xi0: t.reals(&XI0, |i| defaults.xi0[i]),
+            joints: t.robot().joints.iter().map(|j| j.name.clone()).collect(),
         }
     }
 

@@ -3,11 +3,14 @@
 //! (armature, friction, torque limit), the internal step, and a once-per-excursion
 //! report when a joint leaves its URDF limits.
 
+use super::Log;
 use super::torque_limit::TorqueLimit;
-use super::variables::{Causality, Spec, Start, Values, Variability, VariableTable};
-use super::{Gain, Log, Quantity, joint_gain_unit, joint_inertia_unit, joint_unit, name_joints};
-use crate::loop_parameters::LoopParameters;
-use crate::model::{DriveTrain, Robot};
+use crate::contract::signals::{
+    ARMATURE, COULOMB, COULOMB_WIDTH, GRAVITY, OUTSIDE_LIMITS, PAYLOAD_COM, PAYLOAD_INERTIA, PAYLOAD_MASS, Q,
+    Q0, QD, QD0, VISCOUS,
+};
+use crate::contract::{LoopParameters, Signal, TableBuilder, Values};
+use crate::model::Robot;
 use crate::spatial::Inertia;
 use nalgebra::{Matrix3, Vector3};
 use std::ops::Range;
@@ -37,155 +40,32 @@ pub struct PlantState {
 }
 
 impl PlantState {
+    /// `switch` is the unit's `limit_torque`, `max_step` its largest internal step
+    /// (starting at `max_step_start`), each described for the unit.
     pub fn declare(
-        t: &mut VariableTable,
-        robot: &Robot,
+        t: &mut TableBuilder,
         defaults: &LoopParameters,
-        max_step: f64,
-        method: &str,
-        clip: &str,
+        switch: &Signal,
+        max_step: &Signal,
+        max_step_start: f64,
     ) -> Self {
-        let n = robot.dof();
-        let spec = |name, description, causality, variability| Spec {
-            name,
-            description,
-            causality,
-            variability,
-        };
-        use Causality::*;
-        use Variability::*;
-        let unit = |quantity| move |i| Some(joint_unit(robot, i, quantity));
-        let q = t.real_vector(
-            spec("q", "joint position", Output, Continuous),
-            n,
-            |i| defaults.q0[i],
-            unit(Quantity::Position),
-        );
-        let qd = t.real_vector(
-            spec("qd", "joint velocity", Output, Continuous),
-            n,
-            |i| defaults.qd0[i],
-            unit(Quantity::Velocity),
-        );
-        let q0 = t.real_vector(
-            spec("q0", "initial joint position", Parameter, Fixed),
-            n,
-            |i| defaults.q0[i],
-            unit(Quantity::Position),
-        );
-        let qd0 = t.real_vector(
-            spec("qd0", "initial joint velocity", Parameter, Fixed),
-            n,
-            |i| defaults.qd0[i],
-            unit(Quantity::Velocity),
-        );
-        for vrs in [&q, &qd, &q0, &qd0] {
-            name_joints(t, robot, vrs);
-        }
-        let g = robot.gravity;
-        let gravity = t.real_vector(
-            spec(
-                "gravity",
-                "gravity acceleration in the base frame",
-                Parameter,
-                Fixed,
-            ),
-            3,
-            |k| g[k],
-            |_| Some("m/s2"),
-        );
-        let axes = |k: usize| ["x", "y", "z"][k].to_string();
-        t.label(&gravity, axes);
-        let mut drive =
-            |name, description, value: fn(&DriveTrain) -> f64, unit: &dyn Fn(usize) -> &'static str| {
-                let vrs = t.real_vector(
-                    spec(name, description, Parameter, Fixed),
-                    n,
-                    |i| value(&robot.joints[i].drive),
-                    |i| Some(unit(i)),
-                );
-                name_joints(t, robot, &vrs);
-                vrs
-            };
-        let armature = drive(
-            "armature",
-            "reflected rotor inertia G^2 Jm added to M's diagonal (>= 0)",
-            |d| d.armature,
-            &|i| joint_inertia_unit(robot, i),
-        );
-        let viscous = drive(
-            "viscous",
-            "viscous friction at the joint (>= 0)",
-            |d| d.viscous,
-            &|i| joint_gain_unit(robot, i, Gain::Proportional),
-        );
-        let coulomb = drive(
-            "coulomb",
-            "Coulomb friction at the joint, coulomb tanh(qd / coulomb_width) (>= 0)",
-            |d| d.coulomb,
-            &|i| joint_unit(robot, i, Quantity::Effort),
-        );
-        let coulomb_width = drive(
-            "coulomb_width",
-            "joint speed below which Coulomb friction fades out (> 0)",
-            |d| d.coulomb_width,
-            &|i| joint_unit(robot, i, Quantity::Velocity),
-        );
-        let payload_mass = t.real_scalar(
-            spec(
-                "payload_mass",
-                "mass of a payload fixed to the tip link (>= 0)",
-                Parameter,
-                Fixed,
-            ),
-            0.0,
-            Some("kg"),
-        );
-        let payload_com = t.real_vector(
-            spec(
-                "payload_com",
-                "the payload's centre of mass in the tip link frame",
-                Parameter,
-                Fixed,
-            ),
-            3,
-            |_| 0.0,
-            |_| Some("m"),
-        );
-        t.label(&payload_com, axes);
-        let payload_inertia = t.real_vector(
-            spec(
-                "payload_inertia",
-                "the payload's inertia about its centre of mass, tip frame axes",
-                Parameter,
-                Fixed,
-            ),
-            6,
-            |_| 0.0,
-            |_| Some("kg.m2"),
-        );
-        t.label(&payload_inertia, |k| {
-            ["ixx", "iyy", "izz", "ixy", "ixz", "iyz"][k].to_string()
-        });
-        let limit = TorqueLimit::declare(t, robot, clip);
-        let description = format!("largest internal {method} step (> 0)");
-        let max_step = t.real_scalar(
-            spec("max_step", &description, Parameter, Fixed),
-            max_step,
-            Some("s"),
-        );
-        let outside_limits = t.add(
-            spec(
-                "outside_limits",
-                "joint is beyond its URDF position limits",
-                Local,
-                Discrete,
-            ),
-            n,
-            true,
-            |_| Start::Boolean(false),
-            |_| None,
-        );
+        let robot = t.robot();
+        let drive = |i: usize| &robot.joints[i].drive;
+        let q = t.reals(&Q, |i| defaults.q0[i]);
+        let qd = t.reals(&QD, |i| defaults.qd0[i]);
+        let q0 = t.reals(&Q0, |i| defaults.q0[i]);
+        let qd0 = t.reals(&QD0, |i| defaults.qd0[i]);
+        let gravity = t.reals(&GRAVITY, |k| robot.gravity[k]);
+        let armature = t.reals(&ARMATURE, |i| drive(i).armature);
+        let viscous = t.reals(&VISCOUS, |i| drive(i).viscous);
+        let coulomb = t.reals(&COULOMB, |i| drive(i).coulomb);
+        let coulomb_width = t.reals(&COULOMB_WIDTH, |i| drive(i).coulomb_width);
+        let payload_mass = t.real(&PAYLOAD_MASS, 0.0);
+        let payload_com = t.zeros(&PAYLOAD_COM);
+        let payload_inertia = t.zeros(&PAYLOAD_INERTIA);
+        let limit = TorqueLimit::declare(t, switch);
+        let max_step = t.real(max_step, max_step_start);
+        let outside_limits = t.booleans(&OUTSIDE_LIMITS, false);
         t.depends(&q, &[]);
         t.depends(&qd, &[]);
         PlantState {
@@ -201,7 +81,7 @@ impl PlantState {
             payload_mass,
             payload_com,
             payload_inertia,
-            tip_body: robot.bodies[n - 1],
+            tip_body: robot.bodies[robot.dof() - 1],
             limit,
             max_step,
             outside_limits,
@@ -214,10 +94,10 @@ impl PlantState {
             return Err(format!("max_step = {max_step} s must be > 0"));
         }
         for (name, range, positive) in [
-            ("armature", &self.armature, false),
-            ("viscous", &self.viscous, false),
-            ("coulomb", &self.coulomb, false),
-            ("coulomb_width", &self.coulomb_width, true),
+            (ARMATURE.name, &self.armature, false),
+            (VISCOUS.name, &self.viscous, false),
+            (COULOMB.name, &self.coulomb, false),
+            (COULOMB_WIDTH.name, &self.coulomb_width, true),
         ] {
             for (i, vr) in range.clone().enumerate() {
                 let x = v.reals[vr];

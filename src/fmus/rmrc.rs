@@ -1,10 +1,9 @@
-use super::variables::{Causality, Spec, Start, Values, Variability, VariableTable};
-use super::{
-    Log, Quantity, Unit, joint_unit, joint_vector, name_joints, name_task_coordinates, signal, task_unit,
-    task_vector,
+use super::{Log, Unit};
+use crate::contract::signals::{
+    DAMPING, NEAR_SINGULARITY, NULL_SPACE_GAIN, Q, REST_POSITION, TASK_GAIN, VD, X, X_ERR, XD, XD_DOT,
 };
+use crate::contract::{LoopParameters, TableBuilder, Values, VariableTable};
 use crate::kinematics::{TaskKinematics, TaskSpace, wrap_angle};
-use crate::loop_parameters::LoopParameters;
 use crate::model::{JointKind, Robot};
 use crate::workspace::Workspace;
 use nalgebra::{Cholesky, DMatrix, DVector, Matrix6, U6, Vector6};
@@ -47,121 +46,28 @@ pub struct Rmrc {
 
 impl Rmrc {
     pub fn new(robot: Robot, space: TaskSpace, defaults: &LoopParameters) -> Self {
-        let (n, m) = (robot.dof(), space.dim());
-        let mut t = VariableTable::default();
-        let spec = |name, description, causality, variability| Spec {
-            name,
-            description,
-            causality,
-            variability,
-        };
-        use Causality::*;
-        use Variability::*;
-        let r = &robot;
+        let n = robot.dof();
+        let mut t = TableBuilder::new(Some(&robot), Some(space));
         // Inputs start where the loop starts, so that the first outputs are those of t0.
-        let q = t.real_vector(
-            signal("q", "joint position", Input),
-            n,
-            |i| defaults.q0[i],
-            |i| Some(joint_unit(r, i, Quantity::Position)),
-        );
-        let xd = t.real_vector(
-            signal("xd", "desired task coordinates", Input),
-            m,
-            |j| defaults.trajectory.x0[j],
-            |j| Some(task_unit(space, j, Quantity::Position)),
-        );
-        let xd_dot = task_vector(
-            &mut t,
-            space,
-            Quantity::Velocity,
-            signal("xd_dot", "desired task velocity", Input),
-        );
-        let vd = joint_vector(
-            &mut t,
-            r,
-            Quantity::Velocity,
-            signal("vd", "desired joint velocity", Output),
-        );
-        let x = task_vector(
-            &mut t,
-            space,
-            Quantity::Position,
-            signal("x", "task coordinates h(q)", Output),
-        );
-        let x_err = t.real_vector(
-            spec(
-                "x_err",
-                "task error xd - x (angles wrapped to (-pi, pi])",
-                Output,
-                Continuous,
-            ),
-            m,
-            |_| 0.0,
-            |j| Some(task_unit(space, j, Quantity::Position)),
-        );
-        let gain = t.real_vector(
-            spec("K", "diagonal task gain (> 0)", Parameter, Tunable),
-            m,
-            |j| defaults.task_gain[j],
-            |_| Some("1/s"),
-        );
-        for vrs in [&xd, &x_err, &gain] {
-            name_task_coordinates(&mut t, space, vrs);
-        }
-        let null_space_gain = t.real_scalar(
-            spec(
-                "k0",
-                "null-space gain (>= 0): (I - J^+ J) k0 (q_rest - q) holds a redundant arm near q_rest",
-                Parameter,
-                Tunable,
-            ),
-            defaults.null_space_gain,
-            Some("1/s"),
-        );
-        let q_rest = t.real_vector(
-            spec(
-                "q_rest",
-                "joint position the null-space term moves towards",
-                Parameter,
-                Tunable,
-            ),
-            n,
-            |i| defaults.q_rest[i],
-            |i| Some(joint_unit(r, i, Quantity::Position)),
-        );
-        for vrs in [&q, &q_rest] {
-            name_joints(&mut t, r, vrs);
-        }
-        let damping = t.real_scalar(
-            spec(
-                "damping",
-                "damped least squares factor (0 = exact pseudoinverse)",
-                Parameter,
-                Tunable,
-            ),
-            0.0,
-            None,
-        );
-        let singular = t.add(
-            spec(
-                "near_singularity",
-                "the last output used a damped inverse",
-                Local,
-                Discrete,
-            ),
-            1,
-            false,
-            |_| Start::Boolean(false),
-            |_| None,
-        );
+        let q = t.reals(&Q.input(), |i| defaults.q0[i]);
+        let xd = t.reals(&XD.input(), |j| defaults.trajectory.x0[j]);
+        let xd_dot = t.zeros(&XD_DOT.input());
+        let vd = t.zeros(&VD);
+        let x = t.zeros(&X);
+        let x_err = t.zeros(&X_ERR);
+        let gain = t.reals(&TASK_GAIN, |j| defaults.task_gain[j]);
+        let null_space_gain = t.real(&NULL_SPACE_GAIN, defaults.null_space_gain);
+        let q_rest = t.reals(&REST_POSITION, |i| defaults.q_rest[i]);
+        let damping = t.real(&DAMPING, 0.0);
+        let singular = t.boolean(&NEAR_SINGULARITY, false);
         t.depends(&vd, &[&q, &xd, &xd_dot]);
         t.depends(&x, &[&q]);
         t.depends(&x_err, &[&q, &xd]);
+        let table = t.finish();
         let ws = Workspace::new(&robot);
         let task = TaskKinematics::new(space, &robot);
         Rmrc {
-            table: t,
+            table,
             rest_motion: DVector::zeros(n),
             linearization: Linearization::new(n),
             robot,
@@ -177,7 +83,7 @@ impl Rmrc {
             null_space_gain,
             q_rest,
             damping,
-            singular: singular.start,
+            singular,
         }
     }
 

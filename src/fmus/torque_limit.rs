@@ -3,9 +3,9 @@
 //! `limit_torque`, and a once-per-excursion warning when a torque goes past its
 //! limit, whether or not the limit is applied.
 
-use super::variables::{Causality, Spec, Start, Values, Variability, VariableTable};
-use super::{Log, Quantity, joint_unit, name_joints};
-use crate::model::Robot;
+use super::Log;
+use crate::contract::signals::{OVER_TAU_MAX, TAU_MAX};
+use crate::contract::{Quantity, Signal, TableBuilder, Values, joint_unit};
 use std::ops::Range;
 
 pub struct TorqueLimit {
@@ -18,42 +18,16 @@ pub struct TorqueLimit {
 }
 
 impl TorqueLimit {
-    /// `clip` says what the switch does in this unit.
-    pub fn declare(t: &mut VariableTable, robot: &Robot, clip: &str) -> Self {
-        let tunable = |name, description| Spec {
-            name,
-            description,
-            causality: Causality::Parameter,
-            variability: Variability::Tunable,
-        };
-        let limit_torque = t.boolean_scalar(tunable("limit_torque", clip), false);
-        let tau_max = t.real_vector(
-            tunable(
-                "tau_max",
-                "drive torque (force) limit, > 0 (from the drive train or the URDF effort; INF: none)",
-            ),
-            robot.dof(),
-            |i| robot.joints[i].drive.torque_limit,
-            |i| Some(joint_unit(robot, i, Quantity::Effort)),
-        );
+    /// `switch` is the unit's `limit_torque`, described with what it does there.
+    pub fn declare(t: &mut TableBuilder, switch: &Signal) -> Self {
+        let robot = t.robot();
+        let limit_torque = t.boolean(switch, false);
+        let tau_max = t.reals(&TAU_MAX, |i| robot.joints[i].drive.torque_limit);
         t.allow_infinity(&tau_max);
-        name_joints(t, robot, &tau_max);
-        let over_limit = t.add(
-            Spec {
-                name: "over_tau_max",
-                description: "the joint's torque is beyond tau_max",
-                causality: Causality::Local,
-                variability: Variability::Discrete,
-            },
-            robot.dof(),
-            true,
-            |_| Start::Boolean(false),
-            |_| None,
-        );
         TorqueLimit {
             tau_max,
             limit_torque,
-            over_limit,
+            over_limit: t.booleans(&OVER_TAU_MAX, false),
             joints: (0..robot.dof())
                 .map(|i| {
                     (

@@ -1,5 +1,9 @@
-use super::variables::{Causality, Spec, Values, Variability, VariableTable};
-use super::{Log, Quantity, Unit, name_task_coordinates, task_unit, task_vector};
+use super::{Log, Unit};
+use crate::contract::signals::{
+    CIRCLE, CIRCLE_AXIS1, CIRCLE_AXIS2, CONSTANT, DURATION, PERIOD, QUINTIC, RADIUS, RAMP, SHAPE, T_START,
+    X0, X1, XD, XD_DDOT, XD_DOT,
+};
+use crate::contract::{TableBuilder, Values, VariableTable};
 use crate::control::trajectory::{Shape, Trajectory as Motion, evaluate};
 use crate::kinematics::TaskSpace;
 use std::ops::Range;
@@ -23,10 +27,6 @@ pub struct Trajectory {
     axis2: usize,
 }
 
-pub const CONSTANT: i32 = 0;
-pub const CIRCLE: i32 = 1;
-pub const QUINTIC: i32 = 2;
-
 impl Trajectory {
     /// The unit with `motion` as its start values.
     pub fn new(task: TaskSpace, motion: &Motion) -> Self {
@@ -42,92 +42,23 @@ impl Trajectory {
             } => (CIRCLE, radius, period, axes, ramp, 2.0),
             Shape::Quintic { duration } => (QUINTIC, 0.05, 4.0, [0, 1.min(m - 1)], 0.0, duration),
         };
-        let mut t = VariableTable::default();
-        let out = |name, description| Spec {
-            name,
-            description,
-            causality: Causality::Output,
-            variability: Variability::Continuous,
-        };
-        let par = |name, description| Spec {
-            name,
-            description,
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-        };
-        let xd = task_vector(
-            &mut t,
-            task,
-            Quantity::Position,
-            out("xd", "desired task coordinates"),
-        );
-        let xd_dot = task_vector(
-            &mut t,
-            task,
-            Quantity::Velocity,
-            out("xd_dot", "desired task velocity"),
-        );
-        let xd_ddot = task_vector(
-            &mut t,
-            task,
-            Quantity::Effort,
-            out("xd_ddot", "desired task acceleration"),
-        );
-        let shape = t.integer_scalar(
-            par(
-                "shape",
-                "0 = constant x0, 1 = circle about x0, 2 = quintic move x0 -> x1",
-            ),
-            shape_code,
-        );
-        let unit = |j| Some(task_unit(task, j, Quantity::Position));
-        let x0 = t.real_vector(
-            par("x0", "constant pose, circle centre, or start of the move"),
-            m,
-            |j| motion.x0[j],
-            unit,
-        );
-        let x1 = t.real_vector(par("x1", "end of the quintic move"), m, |j| motion.x1[j], unit);
-        for vrs in [&x0, &x1] {
-            name_task_coordinates(&mut t, task, vrs);
-        }
-        let radius = t.real_scalar(par("radius", "circle radius"), radius, Some("m"));
-        let period = t.real_scalar(par("period", "circle period (> 0)"), period, Some("s"));
-        let ramp = t.real_scalar(
-            par(
-                "ramp",
-                "time over which the circle's radius grows smoothly from 0 (0 = at once)",
-            ),
-            ramp,
-            Some("s"),
-        );
-        let axis1 = t.integer_scalar(
-            par(
-                "circle_axis1",
-                "first task coordinate of the circle plane (1-based)",
-            ),
-            axis1 as i32 + 1,
-        );
-        let axis2 = t.integer_scalar(
-            par(
-                "circle_axis2",
-                "second task coordinate of the circle plane (1-based)",
-            ),
-            axis2 as i32 + 1,
-        );
-        let t_start = t.real_scalar(
-            par("t_start", "time the motion starts"),
-            motion.t_start,
-            Some("s"),
-        );
-        let duration = t.real_scalar(
-            par("duration", "duration of the quintic move (> 0)"),
-            duration,
-            Some("s"),
-        );
+        let mut t = TableBuilder::new(None, Some(task));
+        let xd = t.zeros(&XD);
+        let xd_dot = t.zeros(&XD_DOT);
+        let xd_ddot = t.zeros(&XD_DDOT);
+        let shape = t.integer(&SHAPE, shape_code);
+        let x0 = t.reals(&X0, |j| motion.x0[j]);
+        let x1 = t.reals(&X1, |j| motion.x1[j]);
+        let radius = t.real(&RADIUS, radius);
+        let period = t.real(&PERIOD, period);
+        let ramp = t.real(&RAMP, ramp);
+        let axis1 = t.integer(&CIRCLE_AXIS1, axis1 as i32 + 1);
+        let axis2 = t.integer(&CIRCLE_AXIS2, axis2 as i32 + 1);
+        let t_start = t.real(&T_START, motion.t_start);
+        let duration = t.real(&DURATION, duration);
         debug_assert!(xd_dot.start == xd.end && xd_ddot.start == xd_dot.end && x0.start == xd_ddot.end);
         Trajectory {
-            table: t,
+            table: t.finish(),
             m,
             xd,
             x0,

@@ -5,8 +5,8 @@
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::{Fmi2Error, Fmi2Res};
-use robofmu::export_settings::{ExportSettings, SETTINGS_FILE};
-use robofmu::package::{Element, parse_xml};
+use robofmu::contract::{ExportSettings, SETTINGS_FILE};
+use robofmu::xml_tree::{Element, parse_xml};
 use std::collections::HashMap;
 use std::path::Path;
 

@@ -22,7 +22,7 @@ pub use tracking::{Extremes, Tracking};
 
 use component::Component;
 use exchange::Exchange;
-use robofmu::design_file::DesignFile;
+use robofmu::contract::DesignFile;
 use robofmu::ssp::{ClosedLoop, Role};
 use std::path::Path;
 use tracking::{Probe, role_variables};

@@ -3,8 +3,8 @@
 //! `--set COMPONENT.VARIABLE=VALUE`, in that order.
 
 use super::component::{CallError, Component, ValueType};
-use robofmu::design_file::{DesignFile, DesignTarget};
-use robofmu::fmus::variables::Start;
+use robofmu::contract::Start;
+use robofmu::contract::{DesignFile, DesignTarget};
 use robofmu::ssp::Parameter;
 
 /// Variable `variable` of component `component` gets `value`.

@@ -6,7 +6,7 @@
 use super::recorder::Recorder;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
-use robofmu::design_file::Guarantee;
+use robofmu::contract::Guarantee;
 use std::path::Path;
 
 /// Columns of the record that carry a closed loop's roles.

@@ -5,7 +5,7 @@
 
 use super::component::Component;
 use super::exchange::Exchange;
-use robofmu::design_file::Guarantee;
+use robofmu::contract::Guarantee;
 use robofmu::kinematics::TaskSpace;
 use robofmu::ssp::{ClosedLoop, Role};
 

@@ -2,10 +2,8 @@
 //! binaries/linux64/<modelIdentifier>.so, and resources/ (the URDF as given, and
 //! the export settings).
 
-use super::model_description;
-use crate::export_settings::{ExportSettings, SETTINGS_FILE, URDF_FILE};
-use crate::fmus::variables::VariableTable;
-use crate::kinematics::TaskSpace;
+use crate::contract::{Description, ExportSettings, SETTINGS_FILE, URDF_FILE, VariableTable};
+use crate::fmus::describe;
 use crate::model::Robot;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -15,64 +13,6 @@ pub struct ExportedFmu {
     pub path: PathBuf,
     pub guid: String,
     pub table: VariableTable,
-}
-
-/// A unit's modelDescription.xml, its GUID and the variable table it comes from.
-pub struct Description {
-    pub xml: String,
-    pub guid: String,
-    pub table: VariableTable,
-}
-
-/// The description of the unit the settings describe, for `robot` with the settings'
-/// drive trains. The GUID is a hash of the description, the URDF bytes and the
-/// settings, so that it changes with every resource the FMU reads; `settings.guid`
-/// is not used.
-pub fn describe(settings: &ExportSettings, robot: &Robot, urdf_text: &str) -> Result<Description, String> {
-    let task: TaskSpace = settings.task.parse()?;
-    let mut robot = robot.clone();
-    robot
-        .set_drives(&settings.drives)
-        .map_err(|e| format!("resources/{SETTINGS_FILE}: {e}"))?;
-    let mut unhashed = settings.clone();
-    unhashed.guid = String::new();
-    let mut resources = urdf_text.as_bytes().to_vec();
-    resources.push(0);
-    resources.extend(serde_json::to_vec(&unhashed).expect("settings serialize"));
-    let robot = &robot;
-    let built = settings.unit.build(robot.clone(), task, &settings.parameters);
-    for v in &built.table().variables {
-        if let crate::fmus::variables::Start::Real(x) = v.start
-            && v.has_start()
-            && !v.accepts(x)
-        {
-            return Err(format!(
-                "the {} would start '{}' at {x}, which is not a value it accepts (a finite number{}): the loop parameters or the robot's drive trains are not usable",
-                settings.unit,
-                v.name,
-                if v.infinity_allowed { " or INF" } else { "" }
-            ));
-        }
-    }
-    let description = format!(
-        "{} for robot '{}' ({} DoF, chain {} -> {}, task {task})",
-        settings.unit.description(),
-        robot.name,
-        robot.dof(),
-        robot.root_link,
-        robot.tip_link
-    );
-    let (xml, guid) = model_description::model_description(
-        &settings.model_identifier(),
-        &description,
-        built.table(),
-        &resources,
-    );
-    Ok(Description {
-        xml,
-        guid,
-        table: built.table().clone(),
-    })
 }
 
 /// Writes `<out_dir>/<modelIdentifier>.fmu` and returns its path and GUID.
@@ -135,46 +75,4 @@ pub fn write_zip(path: &Path, entries: &[(String, &[u8])]) -> Result<(), String>
         Ok(())
     })();
     written.map_err(|e| format!("cannot write {}: {e}", path.display()))
-}
-
-/// The unit behind an FMU's resources, checked against the GUID the FMU was exported
-/// with: robot.urdf must have the hash export.json records, and both together must
-/// regenerate the description with that GUID.
-pub struct CheckedResources {
-    pub settings: ExportSettings,
-    pub robot: Robot,
-    /// The regenerated modelDescription.xml.
-    pub description: String,
-}
-
-pub fn check_resources(settings_text: &str, urdf_text: &str, guid: &str) -> Result<CheckedResources, String> {
-    let settings: ExportSettings = serde_json::from_str(settings_text)
-        .map_err(|e| format!("resources/{SETTINGS_FILE} is corrupt: {e}"))?;
-    let urdf_hash = crate::export_settings::sha256_hex(urdf_text.as_bytes());
-    if urdf_hash != settings.urdf_sha256 {
-        return Err(format!(
-            "resources/{URDF_FILE} does not belong to this FMU: its SHA-256 is {urdf_hash}, the FMU was exported with {}",
-            settings.urdf_sha256
-        ));
-    }
-    let mut robot = Robot::from_urdf_str(urdf_text, Some(&settings.tip))
-        .map_err(|e| format!("resources/{URDF_FILE}: {e}"))?;
-    robot
-        .set_drives(&settings.drives)
-        .map_err(|e| format!("resources/{SETTINGS_FILE}: {e}"))?;
-    let Description {
-        xml: description,
-        guid: regenerated_guid,
-        ..
-    } = describe(&settings, &robot, urdf_text)?;
-    if regenerated_guid != guid || settings.guid != guid {
-        return Err(format!(
-            "resources/{SETTINGS_FILE} does not belong to this FMU: with it the resources give GUID {regenerated_guid}, the FMU's GUID is {guid}"
-        ));
-    }
-    Ok(CheckedResources {
-        settings,
-        robot,
-        description,
-    })
 }

@@ -1,21 +1,15 @@
-//! Writing FMUs: modelDescription.xml from a unit's variable table, and the .fmu
-//! archive around it.
+//! Writing and reading FMU and SSP archives: the .fmu zip around a unit's
+//! modelDescription.xml, the closed-loop .ssp systems, and the validation of an FMU
+//! against the FMI 2.0 rules.
 
 mod archive;
-mod model_description;
-mod physical_units;
-mod system_archive;
-
-pub use archive::{
-    CheckedResources, Description, ExportedFmu, PlatformLibrary, check_resources, describe, export_fmu,
-    write_fmu, write_zip,
-};
-pub use system_archive::{PackagedUnit, Plant, SystemSource, closed_loop_system, export_system};
 mod fmu_reader;
 mod platform_binary;
+mod system_archive;
 mod validation;
 
-pub use fmu_reader::{Element, FmuArchive, parse_xml};
-pub use physical_units::exponents as unit_exponents;
+pub use archive::{ExportedFmu, PlatformLibrary, export_fmu, write_fmu, write_zip};
+pub use fmu_reader::FmuArchive;
 pub use platform_binary::{FMI2_CS_FUNCTIONS, PLATFORMS, PlatformBinary, read_platform_binary};
+pub use system_archive::{PackagedUnit, Plant, SystemSource, closed_loop_system, export_system};
 pub use validation::{Validation, validate};

@@ -4,9 +4,8 @@
 //! resources/ and one .ssv parameter file per component.
 
 use super::archive::write_zip;
-use crate::design_file::{DesignTarget, Guarantee};
-use crate::fmus::UnitKind;
-use crate::fmus::variables::{Causality, VariableTable};
+use crate::contract::signals::{MEASURED_QD, Q, QD, TAU, V_ERR, VD, X, X_ERR, XD, XD_DOT, XI};
+use crate::contract::{Causality, DesignTarget, Guarantee, UnitKind, VariableTable};
 use crate::ssp::{
     ClosedLoop, Component, Connection, Connector, ConnectorKind, Experiment, Parameter, ParameterSet, Role,
     SSD_FILE, Signal, SystemDescription, write_parameter_set, write_system,
@@ -69,19 +68,19 @@ pub struct SystemSource<'a> {
 fn wiring(plant: Plant) -> Vec<(UnitKind, &'static str, UnitKind, &'static str)> {
     use UnitKind::*;
     let mut wires = vec![
-        (Trajectory, "xd", Rmrc, "xd"),
-        (Trajectory, "xd_dot", Rmrc, "xd_dot"),
+        (Trajectory, XD.name, Rmrc, XD.name),
+        (Trajectory, XD_DOT.name, Rmrc, XD_DOT.name),
     ];
     match plant {
         Plant::Separate => wires.extend([
-            (Manipulator, "q", Rmrc, "q"),
-            (Rmrc, "vd", PiDrive, "vd"),
-            (Manipulator, "qd", PiDrive, "qd"),
-            (PiDrive, "tau", Manipulator, "tau"),
+            (Manipulator, Q.name, Rmrc, Q.name),
+            (Rmrc, VD.name, PiDrive, VD.name),
+            (Manipulator, QD.name, PiDrive, MEASURED_QD.name),
+            (PiDrive, TAU.name, Manipulator, TAU.name),
         ]),
         Plant::Driven => wires.extend([
-            (DrivenManipulator, "q", Rmrc, "q"),
-            (Rmrc, "vd", DrivenManipulator, "vd"),
+            (DrivenManipulator, Q.name, Rmrc, Q.name),
+            (Rmrc, VD.name, DrivenManipulator, VD.name),
         ]),
     }
     wires
@@ -118,7 +117,7 @@ pub fn closed_loop_system(source: &SystemSource, plant: Plant) -> SystemDescript
         exposed.push((from, output));
         exposed.push((to, input));
     }
-    exposed.extend([(UnitKind::Rmrc, "x"), (UnitKind::Rmrc, "x_err")]);
+    exposed.extend([(UnitKind::Rmrc, X.name), (UnitKind::Rmrc, X_ERR.name)]);
     let components = plant
         .units()
         .iter()
@@ -170,13 +169,13 @@ pub fn closed_loop_system(source: &SystemSource, plant: Plant) -> SystemDescript
         variables: elements(&unit_of(kind).table, base),
     };
     let signals = vec![
-        signal(Role::TaskError, UnitKind::Rmrc, "x_err"),
-        signal(Role::TaskPosition, UnitKind::Rmrc, "x"),
-        signal(Role::DesiredTaskPosition, UnitKind::Trajectory, "xd"),
-        signal(Role::JointPosition, plant_unit, "q"),
-        signal(Role::JointTorque, drive, "tau"),
-        signal(Role::VelocityError, drive, "v_err"),
-        signal(Role::DriveIntegral, drive, "xi"),
+        signal(Role::TaskError, UnitKind::Rmrc, X_ERR.name),
+        signal(Role::TaskPosition, UnitKind::Rmrc, X.name),
+        signal(Role::DesiredTaskPosition, UnitKind::Trajectory, XD.name),
+        signal(Role::JointPosition, plant_unit, Q.name),
+        signal(Role::JointTorque, drive, TAU.name),
+        signal(Role::VelocityError, drive, V_ERR.name),
+        signal(Role::DriveIntegral, drive, XI.name),
     ];
     SystemDescription {
         name: format!("{}_{}", source.name, plant.system_suffix()),

@@ -2,10 +2,11 @@
 //! archive layout, modelDescription.xml against the standard's rules, and, for FMUs
 //! robofmu exported, that the description is what the resources regenerate.
 
-use super::archive::check_resources;
-use super::fmu_reader::{Element, FmuArchive};
+use super::fmu_reader::FmuArchive;
 use super::platform_binary::{PLATFORMS, PlatformBinary, read_platform_binary};
-use crate::export_settings::{SETTINGS_FILE, URDF_FILE};
+use crate::contract::{SETTINGS_FILE, URDF_FILE};
+use crate::fmus::load;
+use crate::xml_tree::Element;
 use std::collections::HashSet;
 use std::path::Path;
 
@@ -259,10 +260,10 @@ fn check_archive(archive: &FmuArchive, root: &Element, validation: &mut Validati
     let guid = root.attribute("guid").unwrap_or_default();
     let checked = archive.text(&settings_name).and_then(|settings| {
         let urdf = archive.text(&format!("resources/{URDF_FILE}"))?;
-        check_resources(settings, urdf, guid)
+        load(settings, urdf, guid)
     });
     match checked {
-        Ok(checked) if archive.text("modelDescription.xml").ok() == Some(checked.description.as_str()) => {}
+        Ok(loaded) if archive.text("modelDescription.xml").ok() == Some(loaded.description.xml.as_str()) => {}
         Ok(_) => problems.push(format!(
             "modelDescription.xml differs from the one robofmu {} generates from the resources",
             env!("CARGO_PKG_VERSION")

@@ -10,8 +10,7 @@ mod writer;
 pub use reader::{read_parameter_set, read_system};
 pub use writer::{write_parameter_set, write_system};
 
-use crate::design_file::{DesignTarget, Guarantee};
-use crate::fmus::variables::Start;
+use crate::contract::{DesignTarget, Guarantee, Start};
 
 /// The file every .ssp holds at its root.
 pub const SSD_FILE: &str = "SystemStructure.ssd";

@@ -5,9 +5,8 @@ use super::{
     ClosedLoop, Component, Connection, Connector, ConnectorKind, Experiment, LinearTransformation, Parameter,
     ParameterSet, Role, Signal, SystemDescription,
 };
-use crate::design_file::{DesignTarget, Guarantee};
-use crate::fmus::variables::Start;
-use crate::package::{Element, parse_xml};
+use crate::contract::{DesignTarget, Guarantee, Start};
+use crate::xml_tree::{Element, parse_xml};
 
 fn required<'a>(element: &'a Element, attribute: &str, at: &str) -> Result<&'a str, String> {
     element

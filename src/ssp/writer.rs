@@ -2,8 +2,7 @@
 //! element order, with the `ssd:`/`ssc:`/`ssv:` prefixes libcosim matches literally.
 
 use super::{ClosedLoop, Component, Connection, ParameterSet, SystemDescription};
-use crate::fmus::variables::Start;
-use crate::package::unit_exponents;
+use crate::contract::{BaseUnit, Start, base_unit};
 use serde::Serialize;
 use std::collections::BTreeSet;
 
@@ -151,22 +150,6 @@ struct UnitXml {
     name: String,
     #[serde(rename = "ssc:BaseUnit")]
     base: BaseUnit,
-}
-
-#[derive(Serialize)]
-struct BaseUnit {
-    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
-    kg: i32,
-    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
-    m: i32,
-    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
-    s: i32,
-    #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
-    rad: i32,
-}
-
-fn is_zero(v: &i32) -> bool {
-    *v == 0
 }
 
 #[derive(Serialize)]
@@ -332,25 +315,28 @@ fn closed_loop_xml(c: &ClosedLoop) -> ClosedLoopXml {
     }
 }
 
-/// SystemStructure.ssd of a system. Every unit a connector uses must be one of
-/// robofmu's (see `package::unit_exponents`).
-pub fn write_system(system: &SystemDescription) -> Result<String, String> {
-    let used: BTreeSet<&str> = system
-        .components
-        .iter()
-        .flat_map(|c| c.connectors.iter().filter_map(|k| k.unit.as_deref()))
-        .collect();
-    let units = used
+/// The definitions of the units `used` by `what` (connector, parameter), each once,
+/// in name order; every one must be robofmu's (see [`crate::contract::UNITS`]).
+fn units<'a>(used: impl Iterator<Item = &'a str>, what: &str) -> Result<Vec<UnitXml>, String> {
+    used.collect::<BTreeSet<&str>>()
         .into_iter()
         .map(|name| {
-            let [kg, m, s, rad] = unit_exponents(name)
-                .ok_or_else(|| format!("connector unit '{name}' has no SI definition"))?;
             Ok(UnitXml {
                 name: name.into(),
-                base: BaseUnit { kg, m, s, rad },
+                base: base_unit(name).ok_or_else(|| format!("{what} unit '{name}' has no SI definition"))?,
             })
         })
-        .collect::<Result<_, String>>()?;
+        .collect()
+}
+
+/// SystemStructure.ssd of a system. Every unit a connector uses must be one of
+/// robofmu's.
+pub fn write_system(system: &SystemDescription) -> Result<String, String> {
+    let connector_units = system
+        .components
+        .iter()
+        .flat_map(|c| c.connectors.iter().filter_map(|k| k.unit.as_deref()));
+    let units = units(connector_units, "connector")?;
     let experiment = &system.experiment;
     let document = Document {
         ssc: SSC,
@@ -438,18 +424,10 @@ struct ValueXml {
 
 /// An .ssv parameter set; every unit used must be one of robofmu's.
 pub fn write_parameter_set(set: &ParameterSet) -> Result<String, String> {
-    let used: BTreeSet<&str> = set.parameters.iter().filter_map(|p| p.unit.as_deref()).collect();
-    let units: Vec<UnitXml> = used
-        .into_iter()
-        .map(|name| {
-            let [kg, m, s, rad] = unit_exponents(name)
-                .ok_or_else(|| format!("parameter unit '{name}' has no SI definition"))?;
-            Ok(UnitXml {
-                name: name.into(),
-                base: BaseUnit { kg, m, s, rad },
-            })
-        })
-        .collect::<Result<_, String>>()?;
+    let units = units(
+        set.parameters.iter().filter_map(|p| p.unit.as_deref()),
+        "parameter",
+    )?;
     let parameters = set
         .parameters
         .iter()

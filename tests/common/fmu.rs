@@ -4,11 +4,10 @@
 #![allow(dead_code)]
 
 use robofmu::Robot;
+use robofmu::contract::{ExportSettings, UnitKind, identifier};
 use robofmu::defaults::loop_defaults;
-use robofmu::export_settings::{ExportSettings, identifier};
 use robofmu::fmi2::types::{CallbackFunctions, Component, ComponentEnvironment, FmiString, FmuState, Status};
 use robofmu::fmi2::*;
-use robofmu::fmus::UnitKind;
 use robofmu::kinematics::TaskSpace;
 use robofmu::package::{FmuArchive, PlatformLibrary, export_fmu};
 use std::ffi::{CStr, CString, c_int};

@@ -4,11 +4,12 @@
 //! `simulate_fmu(start_values=design["PiDrive"])` takes a section as it is), and, from
 //! `robofmu tune`, the guarantee.
 
-use crate::export_settings::{ExportSettings, drives_sha256, sha256_hex};
-use crate::fmus::UnitKind;
-use crate::fmus::variables::Start;
+use super::export_settings::{ExportSettings, drives_sha256, sha256_hex};
+use super::loop_parameters::{LOOP_UNITS, LoopParameters};
+use super::signals::{CIRCLE_AXIS1, CIRCLE_AXIS2, SHAPE};
+use super::unit_kind::UnitKind;
+use super::variables::Start;
 use crate::kinematics::TaskSpace;
-use crate::loop_parameters::{LOOP_UNITS, LoopParameters};
 use crate::model::Robot;
 use serde_json::{Map, Value, json};
 use std::collections::BTreeMap;
@@ -199,7 +200,7 @@ impl DesignFile {
             let mut parsed = BTreeMap::new();
             for (name, value) in values {
                 let integer = *unit == UnitKind::Trajectory
-                    && ["shape", "circle_axis1", "circle_axis2"].contains(&name.as_str());
+                    && [SHAPE.name, CIRCLE_AXIS1.name, CIRCLE_AXIS2.name].contains(&name.as_str());
                 let value = start_value(value, integer).ok_or_else(|| {
                     format!(
                         "{key}.{name} = {value} is not a {}",

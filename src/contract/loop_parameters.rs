@@ -3,9 +3,13 @@
 //! into each FMU's `resources/export.json` (the FMU's start values come from there),
 //! into the system's `.ssv` files, and a design file carries them too.
 
+use super::signals::{
+    CIRCLE, CIRCLE_AXIS1, CIRCLE_AXIS2, CONSTANT, DURATION, GAMMA, KI, KP, NULL_SPACE_GAIN, PERIOD, Q0, QD0,
+    QUINTIC, RADIUS, RAMP, REST_POSITION, SHAPE, T_START, TASK_GAIN, X0, X1, XI0,
+};
+use super::unit_kind::UnitKind;
+use super::variables::Start;
 use crate::control::trajectory::{Shape, Trajectory};
-use crate::fmus::UnitKind;
-use crate::fmus::variables::Start;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -73,23 +77,23 @@ impl LoopParameters {
         match unit {
             UnitKind::Trajectory => return trajectory_values(&self.trajectory),
             UnitKind::Rmrc => {
-                vector("K", &self.task_gain);
-                vector("q_rest", &self.q_rest);
-                out.push(("k0".to_owned(), Start::Real(self.null_space_gain)));
+                vector(TASK_GAIN.name, &self.task_gain);
+                vector(REST_POSITION.name, &self.q_rest);
+                out.push((NULL_SPACE_GAIN.name.to_owned(), Start::Real(self.null_space_gain)));
             }
             UnitKind::PiDrive | UnitKind::DrivenManipulator => {
                 if unit == UnitKind::DrivenManipulator {
-                    vector("q0", &self.q0);
-                    vector("qd0", &self.qd0);
+                    vector(Q0.name, &self.q0);
+                    vector(QD0.name, &self.qd0);
                 }
-                vector("kp", &d.kp);
-                vector("ki", &d.ki);
-                vector("gamma", &d.gamma);
-                vector("xi0", &d.xi0);
+                vector(KP.name, &d.kp);
+                vector(KI.name, &d.ki);
+                vector(GAMMA.name, &d.gamma);
+                vector(XI0.name, &d.xi0);
             }
             UnitKind::Manipulator => {
-                vector("q0", &self.q0);
-                vector("qd0", &self.qd0);
+                vector(Q0.name, &self.q0);
+                vector(QD0.name, &self.qd0);
             }
         }
         out
@@ -117,21 +121,24 @@ impl LoopParameters {
         };
         let trajectory = trajectory_from_values(values.get(&UnitKind::Trajectory), m)?;
         let parameters = LoopParameters {
-            q0: reals(UnitKind::Manipulator, "q0", n)?,
-            qd0: reals(UnitKind::Manipulator, "qd0", n)?,
+            q0: reals(UnitKind::Manipulator, Q0.name, n)?,
+            qd0: reals(UnitKind::Manipulator, QD0.name, n)?,
             drive: DriveGains {
-                kp: reals(UnitKind::PiDrive, "kp", n)?,
-                ki: reals(UnitKind::PiDrive, "ki", n)?,
-                gamma: reals(UnitKind::PiDrive, "gamma", n)?,
-                xi0: reals(UnitKind::PiDrive, "xi0", n)?,
+                kp: reals(UnitKind::PiDrive, KP.name, n)?,
+                ki: reals(UnitKind::PiDrive, KI.name, n)?,
+                gamma: reals(UnitKind::PiDrive, GAMMA.name, n)?,
+                xi0: reals(UnitKind::PiDrive, XI0.name, n)?,
             },
-            task_gain: reals(UnitKind::Rmrc, "K", m)?,
-            null_space_gain: match values.get(&UnitKind::Rmrc).and_then(|s| s.get("k0")) {
+            task_gain: reals(UnitKind::Rmrc, TASK_GAIN.name, m)?,
+            null_space_gain: match values
+                .get(&UnitKind::Rmrc)
+                .and_then(|s| s.get(NULL_SPACE_GAIN.name))
+            {
                 Some(Start::Real(x)) if x.is_finite() && *x >= 0.0 => *x,
                 Some(other) => return Err(format!("Rmrc.k0 = {other:?} is not a finite number >= 0")),
                 None => return Err("Rmrc has no k0 (the null-space gain; 0 for none)".into()),
             },
-            q_rest: reals(UnitKind::Rmrc, "q_rest", n)?,
+            q_rest: reals(UnitKind::Rmrc, REST_POSITION.name, n)?,
             trajectory,
         };
         for unit in LOOP_UNITS {
@@ -165,32 +172,32 @@ impl LoopParameters {
 /// The Trajectory FMU's parameters for a trajectory.
 fn trajectory_values(trajectory: &Trajectory) -> Vec<(String, Start)> {
     let (shape, extra): (i32, Vec<(&str, Start)>) = match trajectory.shape {
-        Shape::Constant => (0, vec![]),
+        Shape::Constant => (CONSTANT, vec![]),
         Shape::Circle {
             radius,
             period,
             axes: [a, b],
             ramp,
         } => (
-            1,
+            CIRCLE,
             vec![
-                ("radius", Start::Real(radius)),
-                ("period", Start::Real(period)),
-                ("circle_axis1", Start::Integer(a as i32 + 1)),
-                ("circle_axis2", Start::Integer(b as i32 + 1)),
-                ("ramp", Start::Real(ramp)),
+                (RADIUS.name, Start::Real(radius)),
+                (PERIOD.name, Start::Real(period)),
+                (CIRCLE_AXIS1.name, Start::Integer(a as i32 + 1)),
+                (CIRCLE_AXIS2.name, Start::Integer(b as i32 + 1)),
+                (RAMP.name, Start::Real(ramp)),
             ],
         ),
-        Shape::Quintic { duration } => (2, vec![("duration", Start::Real(duration))]),
+        Shape::Quintic { duration } => (QUINTIC, vec![(DURATION.name, Start::Real(duration))]),
     };
-    let mut out = vec![("shape".to_owned(), Start::Integer(shape))];
-    for (name, values) in [("x0", &trajectory.x0), ("x1", &trajectory.x1)] {
+    let mut out = vec![(SHAPE.name.to_owned(), Start::Integer(shape))];
+    for (name, values) in [(X0.name, &trajectory.x0), (X1.name, &trajectory.x1)] {
         for (j, &x) in values.iter().enumerate() {
             out.push((format!("{name}[{}]", j + 1), Start::Real(x)));
         }
     }
     out.extend(extra.into_iter().map(|(name, value)| (name.to_owned(), value)));
-    out.push(("t_start".to_owned(), Start::Real(trajectory.t_start)));
+    out.push((T_START.name.to_owned(), Start::Real(trajectory.t_start)));
     out
 }
 
@@ -222,16 +229,16 @@ fn trajectory_from_values(values: Option<&BTreeMap<String, Start>>, m: usize) ->
             ))
         }
     };
-    let shape = match integer("shape")? {
-        0 => Shape::Constant,
-        1 => Shape::Circle {
-            radius: real("radius")?,
-            period: real("period")?,
-            axes: [axis("circle_axis1")?, axis("circle_axis2")?],
-            ramp: real("ramp")?,
+    let shape = match integer(SHAPE.name)? {
+        CONSTANT => Shape::Constant,
+        CIRCLE => Shape::Circle {
+            radius: real(RADIUS.name)?,
+            period: real(PERIOD.name)?,
+            axes: [axis(CIRCLE_AXIS1.name)?, axis(CIRCLE_AXIS2.name)?],
+            ramp: real(RAMP.name)?,
         },
-        2 => Shape::Quintic {
-            duration: real("duration")?,
+        QUINTIC => Shape::Quintic {
+            duration: real(DURATION.name)?,
         },
         other => {
             return Err(format!(
@@ -241,8 +248,8 @@ fn trajectory_from_values(values: Option<&BTreeMap<String, Start>>, m: usize) ->
     };
     Ok(Trajectory {
         shape,
-        t_start: real("t_start")?,
-        x0: vector("x0")?,
-        x1: vector("x1")?,
+        t_start: real(T_START.name)?,
+        x0: vector(X0.name)?,
+        x1: vector(X1.name)?,
     })
 }

@@ -1,5 +1,6 @@
 //! The variable table of an FMU: the one list that drives both modelDescription.xml
 //! and the runtime get/set dispatch. Value references index the FMU's value stores.
+//! Units fill it from their signals (see [`super::TableBuilder`]).
 
 use std::ops::Range;
 
@@ -123,14 +124,6 @@ impl Access {
     }
 }
 
-/// A scalar or the elements `name[1]..name[n]` of an array variable.
-pub struct Spec<'a> {
-    pub name: &'a str,
-    pub description: &'a str,
-    pub causality: Causality,
-    pub variability: Variability,
-}
-
 #[derive(Clone, Debug, Default)]
 pub struct VariableTable {
     pub variables: Vec<Variable>,
@@ -139,72 +132,12 @@ pub struct VariableTable {
 }
 
 impl VariableTable {
-    /// Adds `n` elements (a scalar when `array` is false), element i with start
-    /// `start(i)` and unit `unit(i)`; returns the value references as a range.
-    pub fn add(
-        &mut self,
-        spec: Spec,
-        n: usize,
-        array: bool,
-        start: impl Fn(usize) -> Start,
-        unit: impl Fn(usize) -> Option<&'static str>,
-    ) -> Range<usize> {
-        let value_type = start(0).value_type();
-        let first = self.index[value_type as usize].len();
-        for i in 0..n {
-            let name = if array {
-                format!("{}[{}]", spec.name, i + 1)
-            } else {
-                spec.name.to_owned()
-            };
-            self.variables.push(Variable {
-                name,
-                description: spec.description.to_owned(),
-                causality: spec.causality,
-                variability: spec.variability,
-                start: start(i),
-                unit: unit(i),
-                vr: (first + i) as u32,
-                dependencies: Vec::new(),
-                infinity_allowed: false,
-            });
-            self.index[value_type as usize].push(self.variables.len() - 1);
-        }
-        first..first + n
-    }
-
-    pub fn real_scalar(&mut self, spec: Spec, start: f64, unit: Option<&'static str>) -> usize {
-        self.add(spec, 1, false, |_| Start::Real(start), |_| unit).start
-    }
-
-    pub fn real_vector(
-        &mut self,
-        spec: Spec,
-        n: usize,
-        start: impl Fn(usize) -> f64,
-        unit: impl Fn(usize) -> Option<&'static str>,
-    ) -> Range<usize> {
-        self.add(spec, n, true, |i| Start::Real(start(i)), unit)
-    }
-
-    pub fn integer_scalar(&mut self, spec: Spec, start: i32) -> usize {
-        self.add(spec, 1, false, |_| Start::Integer(start), |_| None)
-            .start
-    }
-
-    pub fn boolean_scalar(&mut self, spec: Spec, start: bool) -> usize {
-        self.add(spec, 1, false, |_| Start::Boolean(start), |_| None)
-            .start
-    }
-
-    /// Appends what each element of the Reals `vrs` is for (its joint or task coordinate)
-    /// to its description.
-    pub fn label(&mut self, vrs: &Range<usize>, element: impl Fn(usize) -> String) {
-        for (i, vr) in vrs.clone().enumerate() {
-            let k = self.index[ValueType::Real as usize][vr];
-            let variable = &mut self.variables[k];
-            variable.description = format!("{}, {}", variable.description, element(i));
-        }
+    /// Appends `variable` with the next value reference of its type (its `vr` is set here).
+    pub fn push(&mut self, mut variable: Variable) {
+        let references = &mut self.index[variable.value_type() as usize];
+        variable.vr = references.len() as u32;
+        references.push(self.variables.len());
+        self.variables.push(variable);
     }
 
     /// Lets the Reals `vrs` be +infinity.

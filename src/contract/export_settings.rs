@@ -3,9 +3,9 @@
 //! parameters its start values come from. Together with the URDF they determine the
 //! whole modelDescription.xml, and the GUID is a hash of all three.
 
-use crate::fmus::UnitKind;
+use super::loop_parameters::LoopParameters;
+use super::unit_kind::UnitKind;
 use crate::kinematics::TaskSpace;
-use crate::loop_parameters::LoopParameters;
 use crate::model::{DriveTrain, Robot};
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};

@@ -1,13 +1,15 @@
 //! modelDescription.xml (FMI 2.0 Co-Simulation), written with serde-xml-rs from the
 //! unit's variable table, in the XSD's element order.
 
-use super::physical_units;
-use crate::fmi2::logger_categories;
-use crate::fmus::DEFAULT_STEP_SIZE;
-use crate::fmus::variables::{Causality, Start, Variability, VariableTable};
+use super::log_categories::LOG_CATEGORIES;
+use super::physical_units::{BaseUnit, base_unit};
+use super::variables::{Causality, Start, Variability, VariableTable};
 use serde::Serialize;
 use sha2::{Digest, Sha256};
 use std::collections::BTreeSet;
+
+/// The communication step the FMUs suggest (DefaultExperiment stepSize).
+pub const DEFAULT_STEP_SIZE: f64 = 1e-3;
 
 #[derive(Serialize)]
 #[serde(rename = "fmiModelDescription")]
@@ -78,22 +80,6 @@ struct Unit {
     name: String,
     #[serde(rename = "BaseUnit")]
     base_unit: BaseUnit,
-}
-
-#[derive(Serialize)]
-struct BaseUnit {
-    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
-    kg: i32,
-    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
-    m: i32,
-    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
-    s: i32,
-    #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
-    rad: i32,
-}
-
-fn is_zero(v: &i32) -> bool {
-    *v == 0
 }
 
 #[derive(Serialize)]
@@ -198,7 +184,7 @@ struct Unknown {
 
 /// The modelDescription.xml text and its GUID, a hash of the description itself and
 /// of `resources` (the bytes of what the FMU reads besides its settings).
-pub fn model_description(
+pub(super) fn model_description(
     model_identifier: &str,
     description: &str,
     table: &VariableTable,
@@ -251,13 +237,9 @@ pub fn model_description(
     let used_units: BTreeSet<&str> = table.variables.iter().filter_map(|v| v.unit).collect();
     let units = used_units
         .into_iter()
-        .map(|name| {
-            let [kg, m, s, rad] =
-                physical_units::exponents(name).expect("every unit a variable uses is declared");
-            Unit {
-                name: name.into(),
-                base_unit: BaseUnit { kg, m, s, rad },
-            }
+        .map(|name| Unit {
+            name: name.into(),
+            base_unit: base_unit(name).expect("every unit a variable uses is declared"),
         })
         .collect();
     let outputs: Vec<Unknown> = table
@@ -307,7 +289,7 @@ pub fn model_description(
         },
         unit_definitions: UnitDefinitions { units },
         log_categories: LogCategories {
-            categories: logger_categories()
+            categories: LOG_CATEGORIES
                 .iter()
                 .map(|&(name, description)| Category { name, description })
                 .collect(),
