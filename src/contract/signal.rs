@@ -49,70 +49,22 @@ pub enum Measure {
     Task(Quantity),
 }
 
-/// A signal that changes continuously.
-pub const fn continuous(
+/// A signal: what the table in [`super::signals`] is made of.
+pub const fn signal(
     name: &'static str,
-    description: &'static str,
     causality: Causality,
+    variability: Variability,
     elements: Elements,
     unit: Measure,
+    description: &'static str,
 ) -> Signal {
     Signal {
         name,
         description,
         causality,
-        variability: Variability::Continuous,
-        elements,
-        unit,
-    }
-}
-
-/// A parameter the importer may change between steps.
-pub const fn tunable(
-    name: &'static str,
-    description: &'static str,
-    elements: Elements,
-    unit: Measure,
-) -> Signal {
-    parameter(name, description, Variability::Tunable, elements, unit)
-}
-
-/// A parameter fixed once initialization ends.
-pub const fn fixed(
-    name: &'static str,
-    description: &'static str,
-    elements: Elements,
-    unit: Measure,
-) -> Signal {
-    parameter(name, description, Variability::Fixed, elements, unit)
-}
-
-const fn parameter(
-    name: &'static str,
-    description: &'static str,
-    variability: Variability,
-    elements: Elements,
-    unit: Measure,
-) -> Signal {
-    Signal {
-        name,
-        description,
-        causality: Causality::Parameter,
         variability,
         elements,
         unit,
-    }
-}
-
-/// A Boolean the unit keeps for itself (a condition it reports once).
-pub const fn flag(name: &'static str, description: &'static str, elements: Elements) -> Signal {
-    Signal {
-        name,
-        description,
-        causality: Causality::Local,
-        variability: Variability::Discrete,
-        elements,
-        unit: Measure::NoUnit,
     }
 }
 

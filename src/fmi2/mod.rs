@@ -334,16 +334,10 @@ getter_setter!(
     |_: &Access, _| true
 );
 
-/// # Safety
-/// FMI 2.0 calling conventions.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetString(
-    c: Component,
-    _vr: *const ValueReference,
-    nvr: usize,
-    _value: *mut FmiString,
-) -> Status {
-    with_instance(c, "fmi2GetString", Call::Get, |inst| {
+/// The String getters and setters: this FMU has no String variable, so any but an
+/// empty list of them is an error.
+fn no_strings(c: Component, function: &str, call: Call, nvr: usize) -> Status {
+    with_instance(c, function, call, |inst| {
         if nvr == 0 {
             Ok(Status::Ok)
         } else {
@@ -355,19 +349,25 @@ pub unsafe extern "C" fn fmi2GetString(
 /// # Safety
 /// FMI 2.0 calling conventions.
 #[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetString(
+    c: Component,
+    _vr: *const ValueReference,
+    nvr: usize,
+    _value: *mut FmiString,
+) -> Status {
+    no_strings(c, "fmi2GetString", Call::Get, nvr)
+}
+
+/// # Safety
+/// FMI 2.0 calling conventions.
+#[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetString(
     c: Component,
     _vr: *const ValueReference,
     nvr: usize,
     _value: *const FmiString,
 ) -> Status {
-    with_instance(c, "fmi2SetString", Call::Set, |inst| {
-        if nvr == 0 {
-            Ok(Status::Ok)
-        } else {
-            inst.unsupported("a String variable (this FMU has none)")
-        }
-    })
+    no_strings(c, "fmi2SetString", Call::Set, nvr)
 }
 
 /// # Safety
@@ -558,20 +558,28 @@ pub extern "C" fn fmi2CancelStep(c: Component) -> Status {
     })
 }
 
+/// The status getters: the status of kind `wanted` is written to `value`, any other
+/// kind is fmi2Discard.
+///
 /// # Safety
-/// FMI 2.0 calling conventions.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStatus(c: Component, kind: c_int, value: *mut Status) -> Status {
-    with_instance(c, "fmi2GetStatus", Call::Status, |inst| {
-        if kind != DO_STEP_STATUS {
+/// A non-null `value` is writable.
+unsafe fn write_status<T>(
+    c: Component,
+    function: &str,
+    kind: c_int,
+    wanted: c_int,
+    value: *mut T,
+    status: impl FnOnce(&Instance) -> T,
+) -> Status {
+    with_instance(c, function, Call::Status, |inst| {
+        if kind != wanted {
             return Ok(Status::Discard);
         }
         if value.is_null() {
             return null_argument("value");
         }
-        // SAFETY: a writable status; steps are synchronous, so the last one completed.
-        unsafe { *value = Status::Ok };
-        let _ = inst;
+        // SAFETY: as promised by the caller.
+        unsafe { *value = status(inst) };
         Ok(Status::Ok)
     })
 }
@@ -579,18 +587,27 @@ pub unsafe extern "C" fn fmi2GetStatus(c: Component, kind: c_int, value: *mut St
 /// # Safety
 /// FMI 2.0 calling conventions.
 #[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStatus(c: Component, kind: c_int, value: *mut Status) -> Status {
+    // SAFETY: the importer passes a writable status. Steps are synchronous, so the
+    // last one has completed.
+    unsafe { write_status(c, "fmi2GetStatus", kind, DO_STEP_STATUS, value, |_| Status::Ok) }
+}
+
+/// # Safety
+/// FMI 2.0 calling conventions.
+#[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetRealStatus(c: Component, kind: c_int, value: *mut f64) -> Status {
-    with_instance(c, "fmi2GetRealStatus", Call::Status, |inst| {
-        if kind != LAST_SUCCESSFUL_TIME {
-            return Ok(Status::Discard);
-        }
-        if value.is_null() {
-            return null_argument("value");
-        }
-        // SAFETY: a writable double.
-        unsafe { *value = inst.time() };
-        Ok(Status::Ok)
-    })
+    // SAFETY: the importer passes a writable double.
+    unsafe {
+        write_status(
+            c,
+            "fmi2GetRealStatus",
+            kind,
+            LAST_SUCCESSFUL_TIME,
+            value,
+            Instance::time,
+        )
+    }
 }
 
 #[unsafe(no_mangle)]

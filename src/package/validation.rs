@@ -171,15 +171,18 @@ fn check_description(root: &Element, problems: &mut Vec<String>) {
             .map(|l| l.children_named("Unknown").collect())
             .unwrap_or_default()
     };
+    let indices = |list: &str| -> Vec<usize> {
+        listed(list)
+            .iter()
+            .filter_map(|u| u.attribute("index")?.parse().ok())
+            .collect()
+    };
     for list in ["Outputs", "InitialUnknowns"] {
         if structure.child(list).is_some_and(|l| l.children.is_empty()) {
             report(format!("<{list}> is empty; an empty list must be left out"));
         }
     }
-    let output_indices: Vec<usize> = listed("Outputs")
-        .iter()
-        .filter_map(|u| u.attribute("index")?.parse().ok())
-        .collect();
+    let output_indices = indices("Outputs");
     if output_indices != outputs {
         report(format!(
             "ModelStructure/Outputs lists {output_indices:?}; the outputs are {outputs:?}"
@@ -209,10 +212,7 @@ fn check_description(root: &Element, problems: &mut Vec<String>) {
             )
         })
         .collect();
-    let initial: Vec<usize> = listed("InitialUnknowns")
-        .iter()
-        .filter_map(|u| u.attribute("index")?.parse().ok())
-        .collect();
+    let initial = indices("InitialUnknowns");
     if initial != calculated {
         report(format!(
             "ModelStructure/InitialUnknowns lists {initial:?}; the calculated and approximate outputs are {calculated:?}"

@@ -14,6 +14,18 @@ fn required<'a>(element: &'a Element, attribute: &str, at: &str) -> Result<&'a s
         .ok_or_else(|| format!("{at}: <{}> has no {attribute} attribute", element.name))
 }
 
+/// The root element of `text`, which must be `<prefix:name>`.
+fn root(text: &str, file: &str, prefix: &str, name: &str) -> Result<Element, String> {
+    let root = parse_xml(text, file)?;
+    if root.name != name {
+        return Err(format!(
+            "{file}: the root element is <{}>, not <{prefix}:{name}>",
+            root.name
+        ));
+    }
+    Ok(root)
+}
+
 fn number(text: &str, at: &str) -> Result<f64, String> {
     match text.trim() {
         "INF" => Ok(f64::INFINITY),
@@ -27,13 +39,7 @@ fn number(text: &str, at: &str) -> Result<f64, String> {
 /// The system of SystemStructure.ssd text (`file` names it in errors). Only a flat
 /// system of FMU components is supported; nested systems are refused.
 pub fn read_system(text: &str, file: &str) -> Result<SystemDescription, String> {
-    let root = parse_xml(text, file)?;
-    if root.name != "SystemStructureDescription" {
-        return Err(format!(
-            "{file}: the root element is <{}>, not <ssd:SystemStructureDescription>",
-            root.name
-        ));
-    }
+    let root = root(text, file, "ssd", "SystemStructureDescription")?;
     let system = root
         .child("System")
         .ok_or_else(|| format!("{file}: there is no <ssd:System>"))?;
@@ -221,13 +227,7 @@ fn closed_loop(element: &Element, file: &str) -> Result<ClosedLoop, String> {
 
 /// The parameters of an .ssv file (`file` names it in errors).
 pub fn read_parameter_set(text: &str, file: &str) -> Result<ParameterSet, String> {
-    let root = parse_xml(text, file)?;
-    if root.name != "ParameterSet" {
-        return Err(format!(
-            "{file}: the root element is <{}>, not <ssv:ParameterSet>",
-            root.name
-        ));
-    }
+    let root = root(text, file, "ssv", "ParameterSet")?;
     let mut parameters = Vec::new();
     for p in root
         .child("Parameters")
