@@ -25,7 +25,7 @@ pub use export_settings::{ExportSettings, SETTINGS_FILE, URDF_FILE, drives_sha25
 pub use log_categories::LOG_CATEGORIES;
 pub use loop_parameters::{DriveGains, LOOP_UNITS, LoopParameters, pi_totals};
 pub use model_description::DEFAULT_STEP_SIZE;
-pub use physical_units::{BaseUnit, Gain, Quantity, UNITS, base_unit, joint_unit, task_unit};
+pub use physical_units::{BaseUnit, Gain, Quantity, UNITS, base_unit, joint_unit};
 pub use resources::{CheckedResources, Description};
 pub use signal::{Elements, Measure, Signal, TableBuilder};
 pub use unit_kind::UnitKind;

@@ -10,7 +10,7 @@ use crate::model::Robot;
 use std::ops::Range;
 
 /// A scalar or the elements `name[1]..name[k]` of an array variable.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug)]
 pub struct Signal {
     pub name: &'static str,
     pub description: &'static str,
@@ -35,7 +35,7 @@ pub enum Elements {
 }
 
 /// The unit of a Real's elements.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug)]
 pub enum Measure {
     /// A ratio, an Integer or a Boolean.
     NoUnit,
@@ -145,12 +145,12 @@ impl<'a> TableBuilder<'a> {
         first..first + len
     }
 
-    fn element_name(&self, elements: Elements, i: usize) -> Option<String> {
+    fn element_name(&self, elements: Elements, i: usize) -> Option<&'a str> {
         match elements {
             Elements::Scalar | Elements::UnnamedJoints => None,
-            Elements::Joints => Some(self.robot().joints[i].name.clone()),
-            Elements::TaskCoordinates => Some(self.task().coordinate_name(i).to_owned()),
-            Elements::Components(names) => Some(names[i].to_owned()),
+            Elements::Joints => Some(&self.robot().joints[i].name),
+            Elements::TaskCoordinates => Some(self.task().coordinate_name(i)),
+            Elements::Components(names) => Some(names[i]),
         }
     }
 

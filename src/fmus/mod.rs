@@ -1,6 +1,7 @@
-//! The co-simulation units. Each file holds one unit's signals, declared from
-//! [`crate::contract::signals`], and its math; nothing here knows the FMI C API
-//! that runs the units.
+//! The co-simulation units. A unit's file declares its signals from
+//! [`crate::contract::signals`] and holds its math; `pi_gains`, `torque_limit` and
+//! `plant_state` are the parts several units share, and `resources` builds the unit
+//! an FMU's resources describe. Nothing here knows the FMI C API that runs the units.
 
 mod driven_manipulator;
 mod manipulator;
