@@ -2,18 +2,17 @@
 //! Co-Simulation units, built from the robot's URDF.
 //!
 //! The model ([`Robot`], immutable) and the algorithms' buffers ([`Workspace`],
-//! preallocated) are split as in Pinocchio; every algorithm is a free function.
+//! preallocated) are split as in Pinocchio; every algorithm is a free function. The
+//! floors of the modules and what each may import are in ARCHITECTURE.md.
 
+pub mod contract;
 pub mod control;
 pub mod defaults;
 pub mod design;
-pub mod design_file;
 pub mod dynamics;
-pub mod export_settings;
 pub mod fmi2;
 pub mod fmus;
 pub mod kinematics;
-pub mod loop_parameters;
 pub mod master;
 pub mod model;
 pub mod package;
@@ -23,6 +22,7 @@ pub mod spatial;
 pub mod ssp;
 pub mod tuning;
 pub mod workspace;
+pub mod xml_tree;
 
 pub use model::Robot;
 pub use workspace::Workspace;

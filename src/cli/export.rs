@@ -3,9 +3,10 @@
 
 use super::{Numbers, RobotArgs, USAGE_ERROR, fail, parse_vector, refuse};
 use robofmu::Robot;
+use robofmu::contract::DEFAULT_STEP_SIZE;
 use robofmu::defaults::{PERIOD, StepLimits};
 use robofmu::design::{ExportPlan, ExportRequest, LoopSource, vector};
-use robofmu::fmus::{DEFAULT_STEP_SIZE, RK4_FRICTION_MARGIN};
+use robofmu::fmus::RK4_FRICTION_MARGIN;
 use robofmu::kinematics::TaskSpace;
 use robofmu::package::{LibraryError, PlatformLibrary, linux_library, platform_library};
 use std::path::{Path, PathBuf};

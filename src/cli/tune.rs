@@ -4,11 +4,11 @@
 use super::bounds::RegionArgs;
 use super::progress_bar::with_progress;
 use super::{USAGE_ERROR, fail, positive, refuse};
+use robofmu::contract::DesignFile;
 use robofmu::design::{
     DesignInput, DriveLimits, merge, paper_certificate, paper_design_file, practical, rounds_table,
     significant, tune_paper, tuned_json, tuned_table,
 };
-use robofmu::design_file::DesignFile;
 use robofmu::package::linux_library;
 use robofmu::tuning::{GainChoice, GainRequest};
 use serde_json::json;

@@ -4,13 +4,13 @@
 use super::input::InputError;
 use super::robot_source::LoadedRobot;
 use crate::Robot;
+use crate::contract::LoopParameters;
+use crate::contract::identifier;
+use crate::contract::{DesignFile, DesignTarget, Guarantee};
 use crate::control::trajectory::Shape;
 use crate::defaults::{LoopDefaults, PERIOD, StepLimits, loop_defaults};
-use crate::design_file::{DesignFile, DesignTarget, Guarantee};
-use crate::export_settings::identifier;
 use crate::fmus::friction_substep;
 use crate::kinematics::TaskSpace;
-use crate::loop_parameters::LoopParameters;
 use crate::package::ClosedLoopExport;
 use crate::workspace::Workspace;
 use serde_json::Value;

@@ -3,9 +3,9 @@
 
 use super::robot_source::LoadedRobot;
 use crate::Robot;
+use crate::contract::DEFAULT_STEP_SIZE;
 use crate::control::trajectory::Trajectory;
 use crate::defaults::loop_defaults;
-use crate::fmus::DEFAULT_STEP_SIZE;
 use crate::kinematics::TaskSpace;
 use std::fmt;
 

@@ -22,7 +22,7 @@ pub use run::{Failure, Scheme, Statistics};
 pub use summary::Rates;
 pub use tracking::{Extremes, Tracking};
 
-use crate::design_file::DesignFile;
+use crate::contract::DesignFile;
 use crate::progress::Progress;
 use crate::ssp::{ClosedLoop, Role};
 use component::Component;

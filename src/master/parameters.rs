@@ -3,8 +3,8 @@
 //! `--set COMPONENT.VARIABLE=VALUE`, in that order.
 
 use super::component::{CallError, Component, ValueType};
-use crate::design_file::{DesignFile, DesignTarget};
-use crate::fmus::variables::Start;
+use crate::contract::Start;
+use crate::contract::{DesignFile, DesignTarget};
 use crate::ssp::Parameter;
 
 /// Variable `variable` of component `component` gets `value`.

@@ -4,7 +4,7 @@
 //! the drive torques. Each panel has one unit.
 
 use super::recorder::Recorder;
-use crate::design_file::Guarantee;
+use crate::contract::Guarantee;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use std::path::Path;

@@ -5,7 +5,7 @@
 
 use super::component::Component;
 use super::exchange::Exchange;
-use crate::design_file::Guarantee;
+use crate::contract::Guarantee;
 use crate::kinematics::TaskSpace;
 use crate::ssp::{ClosedLoop, Role};
 

@@ -1,14 +1,15 @@
 //! One export: every unit's FMU and the two closed-loop systems they make.
 
-use super::archive::{PlatformLibrary, describe, write_fmu};
+use super::archive::{PlatformLibrary, write_fmu};
 use super::fmu_reader::FmuArchive;
 use super::system_archive::{PackagedUnit, Plant, SystemSource, export_system};
 use crate::Robot;
-use crate::design_file::{DesignTarget, Guarantee};
-use crate::export_settings::ExportSettings;
-use crate::fmus::UnitKind;
+use crate::contract::ExportSettings;
+use crate::contract::LoopParameters;
+use crate::contract::UnitKind;
+use crate::contract::{DesignTarget, Guarantee};
+use crate::fmus::describe;
 use crate::kinematics::TaskSpace;
-use crate::loop_parameters::LoopParameters;
 use std::path::Path;
 
 /// One closed loop to write: every unit's FMU and the two systems.
