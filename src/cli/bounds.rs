@@ -54,17 +54,20 @@ impl RegionArgs {
         json!({"robot": input.robot.name, "task": input.space.to_string(), "trajectory": self.trajectory})
     }
 
-    /// The checked input, or why there is none.
-    pub fn load(&self) -> Result<DesignInput, InputError> {
+    /// The checked input, or why there is none; `check` (a subcommand's ranges of its own
+    /// options) runs once the input is loaded.
+    pub fn load(&self, check: impl FnOnce() -> Result<(), String>) -> Result<DesignInput, InputError> {
         let loaded = self.robot.load().map_err(InputError::Failed)?;
         let space: TaskSpace = self.task.parse().expect("clap checked the task name");
         let q0 = self.q0.as_ref().map(|q| &q.0[..]);
-        DesignInput::new(loaded, space, &self.trajectory, self.tube, q0)
+        let input = DesignInput::new(loaded, space, &self.trajectory, self.tube, q0)?;
+        check().map_err(InputError::Invalid)?;
+        Ok(input)
     }
 }
 
 pub fn run(args: &BoundsArgs) -> ExitCode {
-    let input = match args.region.load() {
+    let input = match args.region.load(|| Ok(())) {
         Ok(input) => input,
         Err(e) => return refuse(e),
     };

@@ -77,13 +77,10 @@ fn check_ranges(args: &CertificateArgs) -> Result<(), String> {
 }
 
 pub fn run(args: &CertificateArgs) -> ExitCode {
-    let input = match args.region.load() {
+    let input = match args.region.load(|| check_ranges(args)) {
         Ok(input) => input,
         Err(e) => return refuse(e),
     };
-    if let Err(message) = check_ranges(args) {
-        return fail(message, USAGE_ERROR);
-    }
     let n = input.robot.dof();
     let kp = match per_joint("kp", &args.kp, n) {
         Ok(kp) => kp,

@@ -3,7 +3,7 @@
 
 use super::bounds::RegionArgs;
 use super::progress_bar::with_progress;
-use super::{USAGE_ERROR, fail, positive, refuse};
+use super::{fail, positive, refuse};
 use robofmu::contract::DesignFile;
 use robofmu::design::{
     DesignInput, DriveLimits, merge, paper_certificate, paper_design_file, practical, rounds_table,
@@ -79,13 +79,10 @@ pub struct TuneArgs {
 }
 
 pub fn run(args: &TuneArgs) -> ExitCode {
-    let input = match args.region.load() {
+    let input = match args.region.load(|| check_ranges(args)) {
         Ok(input) => input,
         Err(e) => return refuse(e),
     };
-    if let Err(message) = check_ranges(args) {
-        return fail(message, USAGE_ERROR);
-    }
     if args.practical {
         return run_practical(args, &input);
     }

@@ -18,7 +18,6 @@ use crate::contract::LoopParameters;
 use crate::kinematics::TaskSpace;
 use crate::model::Robot;
 use crate::workspace::Workspace;
-use std::fmt;
 
 /// Ready-pose candidates tried, best conditioned first, until one has a circle.
 const CANDIDATES_TRIED: usize = 48;
@@ -34,10 +33,15 @@ pub struct LoopDefaults {
     pub radius: f64,
 }
 
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum DefaultsError {
     /// The task has more coordinates than the chain has joints.
+    #[error(
+        "the {task} task has {} coordinates but the chain has only {n} joints; use a task with at most {n} coordinates (position: 3, planar-xy/xz/yz: 2)",
+        task.dim()
+    )]
     TaskTooLarge { task: TaskSpace, n: usize },
+    #[error("q0[{index}] = {value} is outside the limits [{lower}, {upper}] of joint '{joint}'")]
     OutsideLimits {
         joint: String,
         index: usize,
@@ -46,48 +50,19 @@ pub enum DefaultsError {
         upper: f64,
     },
     /// The given q0 is singular for the task.
+    #[error(
+        "q0 = {q0:?} is at a kinematic or roll-pitch-yaw singularity of the task (or pitch is beyond +-60 degrees); give another --q0"
+    )]
     Singular { q0: Vec<f64> },
     /// The given q0 has no circle about x(q0).
+    #[error("no default motion from q0 = {q0:?}: {reason}; give another --q0")]
     NoCircle { q0: Vec<f64>, reason: String },
     /// No candidate configuration had a circle.
+    #[error(
+        "no start configuration found that follows a small circle within the joint limits (the best tried: {reason}); give one with --q0"
+    )]
     NoReadyPose { reason: String },
 }
-
-impl fmt::Display for DefaultsError {
-    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        match self {
-            DefaultsError::TaskTooLarge { task, n } => write!(
-                f,
-                "the {task} task has {} coordinates but the chain has only {n} joints; use a task with at most {n} coordinates (position: 3, planar-xy/xz/yz: 2)",
-                task.dim()
-            ),
-            DefaultsError::OutsideLimits {
-                joint,
-                index,
-                value,
-                lower,
-                upper,
-            } => write!(
-                f,
-                "q0[{index}] = {value} is outside the limits [{lower}, {upper}] of joint '{joint}'"
-            ),
-            DefaultsError::Singular { q0 } => write!(
-                f,
-                "q0 = {q0:?} is at a kinematic or roll-pitch-yaw singularity of the task (or pitch is beyond +-60 degrees); give another --q0"
-            ),
-            DefaultsError::NoCircle { q0, reason } => write!(
-                f,
-                "no default motion from q0 = {q0:?}: {reason}; give another --q0"
-            ),
-            DefaultsError::NoReadyPose { reason } => write!(
-                f,
-                "no start configuration found that follows a small circle within the joint limits (the best tried: {reason}); give one with --q0"
-            ),
-        }
-    }
-}
-
-impl std::error::Error for DefaultsError {}
 
 /// The defaults for `robot` and `task` at communication step `step`, from q0 if
 /// given (else the best conditioned ready pose with a circle).

@@ -1,6 +1,5 @@
 use super::bounds::RegionBounds;
 use nalgebra::{Matrix2, Matrix3};
-use std::fmt;
 
 /// The designer's free choices (steps 1, 2, 4 and 7 of the paper's section 4.3).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -103,64 +102,26 @@ impl PseudoInverseRateForm {
 pub const ETA_PRIME_FACTOR: f64 = 1.01;
 
 /// Why the procedure cannot give a design.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum DesignError {
-    NotPositive {
-        name: &'static str,
-        value: f64,
-    },
+    #[error("{name} = {value} must be > 0")]
+    NotPositive { name: &'static str, value: f64 },
     /// (40) strict: 0 < ki < ki_max.
-    KiFraction {
-        fraction: f64,
-    },
+    #[error("(40) ki < ki_max is strict: the ki fraction {fraction} must be in (0, 1)")]
+    KiFraction { fraction: f64 },
     /// lambda_max{M} = lambda_min{M}: (40) puts no limit on ki.
-    KiMaxUnbounded {
-        mass: f64,
-    },
+    #[error("(40) gives no ki_max: lambda_min{{M}} = lambda_max{{M}} = {mass} over the region")]
+    KiMaxUnbounded { mass: f64 },
     /// (46) strict.
-    TaskGainTooSmall {
-        task_gain: f64,
-        required: f64,
-    },
+    #[error("(46) fails: lambda_min{{K}} = {task_gain} must be > kJ^2 / (4 kp) = {required}")]
+    TaskGainTooSmall { task_gain: f64, required: f64 },
     /// (57): 0 < eps < lambda3 / s2, i.e. 0 < theta < 1.
-    Theta {
-        theta: f64,
-    },
+    #[error("(57) needs 0 < eps < lambda3 / s2 (eps s2 < lambda3): theta = {theta} must be in (0, 1)")]
+    Theta { theta: f64 },
     /// s2 = 0 (no Coriolis forces): (57) does not fix eps.
+    #[error("s2 = 0 (no Coriolis forces in the region): (57) does not bound eps")]
     NoCoriolis,
 }
-
-impl fmt::Display for DesignError {
-    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        match self {
-            DesignError::NotPositive { name, value } => write!(f, "{name} = {value} must be > 0"),
-            DesignError::KiFraction { fraction } => write!(
-                f,
-                "(40) ki < ki_max is strict: the ki fraction {fraction} must be in (0, 1)"
-            ),
-            DesignError::KiMaxUnbounded { mass } => write!(
-                f,
-                "(40) gives no ki_max: lambda_min{{M}} = lambda_max{{M}} = {mass} over the region"
-            ),
-            DesignError::TaskGainTooSmall { task_gain, required } => write!(
-                f,
-                "(46) fails: lambda_min{{K}} = {task_gain} must be > kJ^2 / (4 kp) = {required}"
-            ),
-            DesignError::Theta { theta } => write!(
-                f,
-                "(57) needs 0 < eps < lambda3 / s2 (eps s2 < lambda3): theta = {theta} must be in (0, 1)"
-            ),
-            DesignError::NoCoriolis => {
-                write!(
-                    f,
-                    "s2 = 0 (no Coriolis forces in the region): (57) does not bound eps"
-                )
-            }
-        }
-    }
-}
-
-impl std::error::Error for DesignError {}
 
 /// (40)'s ki_max = 2 kp^2 lambda_min{M} / (lambda_max{M}^2 - lambda_min{M}^2).
 pub fn ki_max(kp: f64, lmin: f64, lmax: f64) -> f64 {
