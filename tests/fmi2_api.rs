@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::fmu::{Unpacked, log_of, set_scalar_gains, vrs};
+use common::fmu::{Unpacked, assert_logged, log_of, set_scalar_gains, vrs};
 use common::repo_path;
 use nalgebra::{DMatrix, DVector};
 use robofmu::Robot;
@@ -70,10 +70,9 @@ fn pi_drive_follows_the_pi_law() {
 fn bad_calls_return_errors_say_why_and_are_sticky_until_reset() {
     let (_, fmu) = cicese(UnitKind::Manipulator, "bad");
     let slave = fmu.instantiate("bad");
-    let said = |text: &str| log_of("bad").iter().any(|(_, m)| m.contains(text));
     // Stepping before initialization is an illegal call sequence.
     assert_eq!(slave.step(0.0, 1e-3), Status::Error);
-    assert!(said("fmi2DoStep: illegal call sequence"));
+    assert_logged("bad", "fmi2DoStep: illegal call sequence");
     let tau = vrs(&fmu, "tau", 2);
     let q0 = vrs(&fmu, "q0", 1);
     let q = vrs(&fmu, "q", 1);
@@ -99,10 +98,10 @@ fn bad_calls_return_errors_say_why_and_are_sticky_until_reset() {
     for (message, call) in bad {
         slave.reset_and_initialize();
         assert_eq!(call(), Status::Error, "{message}");
-        assert!(said(message), "{message}: {:?}", log_of("bad"));
+        assert_logged("bad", message);
         // The error sticks: the instance steps no further until it is reset.
         assert_eq!(slave.step(0.0, 1e-3), Status::Error, "{message}");
-        assert!(said("not allowed in state Error (after an error: fmi2Reset"));
+        assert_logged("bad", "not allowed in state Error (after an error: fmi2Reset");
     }
     slave.reset_and_initialize();
     assert_eq!(slave.step(0.0, 1e-3), Status::Ok);
@@ -133,13 +132,7 @@ fn wrong_guid_and_broken_resources_refuse_instantiation() {
     // SAFETY: valid strings and callbacks.
     let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), uri.as_ptr(), &callbacks, 0, 1) };
     assert!(c.is_null());
-    assert!(
-        log_of("wrong-guid")
-            .iter()
-            .any(|(_, m)| m.contains("does not belong to this FMU")),
-        "{:?}",
-        log_of("wrong-guid")
-    );
+    assert_logged("wrong-guid", "does not belong to this FMU");
 
     std::fs::write(fmu.dir.join("resources/robot.urdf"), "<robot name='x'><link").unwrap();
     let name = CString::new("broken-urdf").unwrap();
@@ -147,13 +140,7 @@ fn wrong_guid_and_broken_resources_refuse_instantiation() {
     // SAFETY: valid strings and callbacks.
     let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), uri.as_ptr(), &callbacks, 0, 1) };
     assert!(c.is_null());
-    assert!(
-        log_of("broken-urdf")
-            .iter()
-            .any(|(_, m)| m.contains("robot.urdf")),
-        "{:?}",
-        log_of("broken-urdf")
-    );
+    assert_logged("broken-urdf", "robot.urdf");
 }
 
 #[test]
@@ -276,13 +263,7 @@ fn divergence_is_reported_not_hidden() {
         }
     }
     assert_eq!(status, Status::Error);
-    assert!(
-        log_of("diverge")
-            .iter()
-            .any(|(_, m)| m.contains("the motion diverged")),
-        "{:?}",
-        log_of("diverge")
-    );
+    assert_logged("diverge", "the motion diverged");
     // In the error state, stepping is an illegal call, freeing is fine.
     assert_eq!(slave.step(1.0, 1e-3), Status::Error);
 }
@@ -325,13 +306,7 @@ fn rmrc_inverts_a_square_jacobian_and_damps_it_at_a_wrist_singularity() {
             continue;
         }
         assert_eq!(status, Status::Warning);
-        assert!(
-            log_of("square")
-                .iter()
-                .any(|(_, m)| m.contains("near a kinematic singularity")),
-            "{:?}",
-            log_of("square")
-        );
+        assert_logged("square", "near a kinematic singularity");
         let normal = j * j.transpose();
         let damping = 1e-4 * normal.trace() / 6.0;
         let rest = DVector::from_fn(6, |i, _| k0 * (q_rest[i] - q[i]));

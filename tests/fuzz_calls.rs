@@ -15,11 +15,9 @@ mod common;
 use common::fmu::{Slave, Unpacked, log_of};
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
-use robofmu::Robot;
 use robofmu::fmi2::types::{FmuState, Status};
 use robofmu::fmi2::*;
 use robofmu::fmus::UnitKind;
-use robofmu::kinematics::TaskSpace;
 
 /// The FMI 2.0 Co-Simulation states (section 4.2.4).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -272,17 +270,6 @@ impl Harness {
     }
 }
 
-/// `tag` keeps the exports of tests running side by side apart.
-fn exported(unit: UnitKind, tag: &str) -> Unpacked {
-    Unpacked::export(
-        &Robot::default_robot(),
-        robofmu::model::DEFAULT_ROBOT_URDF,
-        unit,
-        TaskSpace::Pose,
-        tag,
-    )
-}
-
 fn sequences() -> usize {
     std::env::var("ROBOFMU_FUZZ_SEQUENCES")
         .ok()
@@ -299,7 +286,7 @@ fn random_call_sequences_follow_the_state_machine() {
     let mut rng = StdRng::seed_from_u64(seed);
     let mut calls = 0;
     for unit in UnitKind::ALL {
-        let fmu = exported(unit, "fuzz-random");
+        let fmu = Unpacked::export_default_robot(unit, "fuzz-random");
         for k in 0..sequences() {
             let tag = format!("fuzz-{unit}-{k}");
             let mut h = Harness::new(
@@ -364,7 +351,7 @@ fn the_regression_corpus_replays() {
             .parse()
             .unwrap();
         let tag = format!("corpus-{}", file.file_stem().unwrap().to_string_lossy());
-        let mut h = Harness::new(unit, exported(unit, &tag), &tag);
+        let mut h = Harness::new(unit, Unpacked::export_default_robot(unit, &tag), &tag);
         let mut last = Status::Ok;
         for line in lines {
             let words: Vec<&str> = line.split_whitespace().collect();

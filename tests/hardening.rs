@@ -5,23 +5,13 @@
 
 mod common;
 
-use common::fmu::{Slave, Unpacked, log_of, vrs};
+use common::fmu::{Slave, Unpacked, assert_logged, log_of, vrs};
 use common::repo_path;
 use robofmu::Robot;
 use robofmu::fmi2::types::Status;
 use robofmu::fmus::UnitKind;
 use robofmu::kinematics::TaskSpace;
 use sha2::{Digest, Sha256};
-
-fn puma(unit: UnitKind, tag: &str) -> Unpacked {
-    Unpacked::export(
-        &Robot::default_robot(),
-        robofmu::model::DEFAULT_ROBOT_URDF,
-        unit,
-        TaskSpace::Pose,
-        tag,
-    )
-}
 
 fn ur5(unit: UnitKind, tag: &str) -> Unpacked {
     let path = repo_path("robots/ur5.urdf");
@@ -35,13 +25,9 @@ fn ur5(unit: UnitKind, tag: &str) -> Unpacked {
     )
 }
 
-fn said(name: &str, text: &str) -> bool {
-    log_of(name).iter().any(|(_, m)| m.contains(text))
-}
-
 #[test]
 fn a_driven_manipulator_recovers_from_a_failed_step() {
-    let fmu = puma(UnitKind::DrivenManipulator, "recover");
+    let fmu = Unpacked::export_default_robot(UnitKind::DrivenManipulator, "recover");
     let slave = fmu.instantiate("recover");
     slave.initialize(0.0);
     let before = slave.get_state();
@@ -67,12 +53,12 @@ fn a_driven_manipulator_recovers_from_a_failed_step() {
 fn a_step_that_cannot_finish_in_bounded_work_is_refused() {
     for unit in [UnitKind::Manipulator, UnitKind::DrivenManipulator] {
         let name = format!("huge-step-{unit}");
-        let fmu = puma(unit, &name);
+        let fmu = Unpacked::export_default_robot(unit, &name);
         let slave = fmu.instantiate(&name);
         slave.initialize(0.0);
         for h in [1e308, 1e5, 1e3] {
             assert_eq!(slave.step(0.0, h), Status::Error, "{unit} h = {h}");
-            assert!(said(&name, "internal steps"), "{:?}", log_of(&name));
+            assert_logged(&name, "internal steps");
             slave.reset_and_initialize();
         }
         // A tiny internal step makes every step too long as well.
@@ -89,7 +75,7 @@ fn fmi_reset(slave: &Slave) -> Status {
 
 #[test]
 fn a_restored_state_brings_its_gravity_and_drive_trains_along() {
-    let fmu = puma(UnitKind::Manipulator, "gravity");
+    let fmu = Unpacked::export_default_robot(UnitKind::Manipulator, "gravity");
     let (weightless, earth) = (fmu.instantiate("weightless"), fmu.instantiate("earth"));
     let gravity_z = fmu.vr("gravity[3]");
     let armature = fmu.vr("armature[2]");
@@ -111,23 +97,23 @@ fn a_restored_state_brings_its_gravity_and_drive_trains_along() {
 
 #[test]
 fn outputs_beyond_the_math_are_errors_not_nan() {
-    let rmrc = puma(UnitKind::Rmrc, "huge-gain");
+    let rmrc = Unpacked::export_default_robot(UnitKind::Rmrc, "huge-gain");
     let slave = rmrc.instantiate("huge-gain");
     slave.initialize(0.0);
     let xd = vrs(&rmrc, "xd", 6);
     assert_eq!(slave.set(&xd[..1], &[1e308]), Status::Ok);
     let mut vd = vec![0.0; 6];
     assert_eq!(slave.get(&vrs(&rmrc, "vd", 6), &mut vd), Status::Error);
-    assert!(said("huge-gain", "output 'vd["), "{:?}", log_of("huge-gain"));
-    assert!(said("huge-gain", "the largest is 'xd[1]' = 1e308"));
+    assert_logged("huge-gain", "output 'vd[");
+    assert_logged("huge-gain", "the largest is 'xd[1]' = 1e308");
 
-    let drive = puma(UnitKind::PiDrive, "overflow");
+    let drive = Unpacked::export_default_robot(UnitKind::PiDrive, "overflow");
     let slave = drive.instantiate("overflow");
     slave.initialize(0.0);
     let (vd, qd) = (vrs(&drive, "vd", 6), vrs(&drive, "qd", 6));
     assert_eq!(slave.set(&[vd[0], qd[0]], &[1e308, -1e308]), Status::Ok);
     assert_eq!(slave.step(0.0, 1e-3), Status::Error);
-    assert!(said("overflow", "output 'tau[1]' = "), "{:?}", log_of("overflow"));
+    assert_logged("overflow", "output 'tau[1]' = ");
 
     // A tunable gain that makes alpha = ki / kp overflow.
     let slave = drive.instantiate("tiny-kp");
@@ -135,14 +121,14 @@ fn outputs_beyond_the_math_are_errors_not_nan() {
     let status = slave.set(&[drive.vr("kp[1]"), drive.vr("gamma[1]")], &[5e-324, 1.0]);
     assert_eq!(status, Status::Error, "{:?}", log_of("tiny-kp"));
 
-    let trajectory = puma(UnitKind::Trajectory, "tiny-period");
+    let trajectory = Unpacked::export_default_robot(UnitKind::Trajectory, "tiny-period");
     let slave = trajectory.instantiate("tiny-period");
     assert_eq!(slave.set(&[trajectory.vr("period")], &[5e-324]), Status::Ok);
     robofmu::fmi2::fmi2SetupExperiment(slave.c, 0, 0.0, 0.0, 0, 0.0);
     robofmu::fmi2::fmi2EnterInitializationMode(slave.c);
     robofmu::fmi2::fmi2ExitInitializationMode(slave.c);
     assert_eq!(slave.step(0.0, 1e-3), Status::Error);
-    assert!(said("tiny-period", "output 'xd["), "{:?}", log_of("tiny-period"));
+    assert_logged("tiny-period", "output 'xd[");
 }
 
 #[test]
@@ -215,7 +201,7 @@ fn with_integer(bytes: &[u8], integers_at: usize, k: usize, value: i32) -> Vec<u
 
 #[test]
 fn foreign_truncated_corrupted_and_crafted_states_are_refused() {
-    let puma_plant = puma(UnitKind::Manipulator, "state-puma");
+    let puma_plant = Unpacked::export_default_robot(UnitKind::Manipulator, "state-puma");
     let ur5_plant = ur5(UnitKind::Manipulator, "state-ur5");
     let (a, b) = (
         puma_plant.instantiate("state-puma"),
@@ -226,11 +212,11 @@ fn foreign_truncated_corrupted_and_crafted_states_are_refused() {
     // The PUMA's state has the UR5's shape, but not its GUID.
     let state = a.get_state();
     assert_eq!(b.set_state(state), Status::Error);
-    assert!(said("state-ur5", "belongs to another FMU"));
+    assert_logged("state-ur5", "belongs to another FMU");
     b.reset_and_initialize();
     let bytes = a.serialize(state);
     assert_eq!(b.deserialize(&bytes).unwrap_err(), Status::Error);
-    assert!(said("state-ur5", "of the FMU with GUID"));
+    assert_logged("state-ur5", "of the FMU with GUID");
     b.reset_and_initialize();
     // Every single-bit flip of a UR5 state is refused, and so is every truncation.
     let own = b.serialize(b.get_state());
@@ -250,7 +236,7 @@ fn foreign_truncated_corrupted_and_crafted_states_are_refused() {
     }
     assert!(b.deserialize(&own).is_ok());
     // A crafted Trajectory state with a circle axis out of range: refused, not Fatal.
-    let trajectory = puma(UnitKind::Trajectory, "crafted");
+    let trajectory = Unpacked::export_default_robot(UnitKind::Trajectory, "crafted");
     let t = trajectory.instantiate("crafted");
     t.initialize(0.0);
     let bytes = t.serialize(t.get_state());
@@ -266,7 +252,7 @@ fn foreign_truncated_corrupted_and_crafted_states_are_refused() {
         let crafted = with_integer(&bytes, integers_at, axis, value);
         let state = t.deserialize(&crafted).expect("a well-formed state");
         assert_eq!(t.set_state(state), Status::Error, "circle_axis1 = {value}");
-        assert!(said("crafted", "circle_axis1"), "{:?}", log_of("crafted"));
+        assert_logged("crafted", "circle_axis1");
         t.reset_and_initialize();
     }
     assert!(!log_of("crafted").iter().any(|(s, _)| *s == Status::Fatal));
@@ -304,7 +290,7 @@ fn integer_index(fmu: &Unpacked, name: &str) -> usize {
 
 #[test]
 fn errors_stick_until_reset() {
-    let drive = puma(UnitKind::PiDrive, "sticky");
+    let drive = Unpacked::export_default_robot(UnitKind::PiDrive, "sticky");
     let slave = drive.instantiate("sticky");
     slave.initialize(0.0);
     assert_eq!(slave.set(&[drive.vr("xi[6]")], &[1.0]), Status::Error);
@@ -355,11 +341,7 @@ fn resources_of_another_robot_or_unit_are_refused_naming_the_file() {
     let puma_urdf = robofmu::model::DEFAULT_ROBOT_URDF;
     std::fs::write(fmu.dir.join("resources/robot.urdf"), puma_urdf).unwrap();
     assert!(instantiate_fails(&fmu, "swapped-urdf"));
-    assert!(
-        said("swapped-urdf", "resources/robot.urdf does not belong to this FMU"),
-        "{:?}",
-        log_of("swapped-urdf")
-    );
+    assert_logged("swapped-urdf", "resources/robot.urdf does not belong to this FMU");
 
     let fmu = ur5(UnitKind::Manipulator, "swapped-unit");
     let settings = fmu.dir.join("resources/export.json");
@@ -370,12 +352,8 @@ fn resources_of_another_robot_or_unit_are_refused_naming_the_file() {
     )
     .unwrap();
     assert!(instantiate_fails(&fmu, "swapped-unit"));
-    assert!(
-        said(
-            "swapped-unit",
-            "resources/export.json does not belong to this FMU"
-        ),
-        "{:?}",
-        log_of("swapped-unit")
+    assert_logged(
+        "swapped-unit",
+        "resources/export.json does not belong to this FMU",
     );
 }

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::fmu::{Unpacked, log_of, vrs};
+use common::fmu::{Unpacked, assert_logged, log_of, vrs};
 use robofmu::Robot;
 use robofmu::fmi2::types::Status;
 use robofmu::fmus::UnitKind;
@@ -95,13 +95,7 @@ fn a_payload_parameter_is_a_link_fixed_to_the_tip() {
 
 #[test]
 fn a_payload_that_is_no_rigid_body_is_refused() {
-    let plain = Unpacked::export(
-        &Robot::default_robot(),
-        robofmu::model::DEFAULT_ROBOT_URDF,
-        UnitKind::Manipulator,
-        TaskSpace::Pose,
-        "payload-bad",
-    );
+    let plain = Unpacked::export_default_robot(UnitKind::Manipulator, "payload-bad");
     let slave = plain.instantiate("payload-bad");
     let inertia = vrs(&plain, "payload_inertia", 6);
     assert_eq!(
@@ -111,9 +105,5 @@ fn a_payload_that_is_no_rigid_body_is_refused() {
     robofmu::fmi2::fmi2SetupExperiment(slave.c, 0, 0.0, 0.0, 0, 0.0);
     robofmu::fmi2::fmi2EnterInitializationMode(slave.c);
     assert_eq!(robofmu::fmi2::fmi2ExitInitializationMode(slave.c), Status::Error);
-    assert!(
-        log_of("payload-bad")
-            .iter()
-            .any(|(_, m)| m.contains("payload_inertia"))
-    );
+    assert_logged("payload-bad", "payload_inertia");
 }

@@ -70,6 +70,16 @@ pub fn log_of(name: &str) -> Vec<(Status, String)> {
         .collect()
 }
 
+/// Asserts that instance `name` logged a line containing `text`; a failure shows the log.
+#[track_caller]
+pub fn assert_logged(name: &str, text: &str) {
+    let log = log_of(name);
+    assert!(
+        log.iter().any(|(_, m)| m.contains(text)),
+        "{name} logged no {text:?}: {log:?}"
+    );
+}
+
 /// An unpacked FMU: its folder, GUID and the variable names of its description.
 pub struct Unpacked {
     pub dir: PathBuf,
@@ -78,6 +88,18 @@ pub struct Unpacked {
 }
 
 impl Unpacked {
+    /// `unit` of the default robot (the PUMA 560) for its tool pose; `tag` keeps the
+    /// exports of tests running side by side apart.
+    pub fn export_default_robot(unit: UnitKind, tag: &str) -> Unpacked {
+        Unpacked::export(
+            &Robot::default_robot(),
+            robofmu::model::DEFAULT_ROBOT_URDF,
+            unit,
+            TaskSpace::Pose,
+            tag,
+        )
+    }
+
     pub fn export(robot: &Robot, urdf: &str, unit: UnitKind, task: TaskSpace, tag: &str) -> Unpacked {
         let root = std::env::temp_dir().join(format!("robofmu-test-{}-{tag}-{unit}", std::process::id()));
         // These FMUs run in-process through the rlib's C API, so the archived
