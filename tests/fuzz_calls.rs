@@ -13,6 +13,7 @@
 mod common;
 
 use common::fmu::{Slave, Unpacked, log_of};
+use common::fuzz_settings;
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 use robofmu::fmi2::types::{FmuState, Status};
@@ -271,18 +272,12 @@ impl Harness {
 }
 
 fn sequences() -> usize {
-    std::env::var("ROBOFMU_FUZZ_SEQUENCES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(1000)
+    fuzz_settings::from_env("ROBOFMU_FUZZ_SEQUENCES", 1000)
 }
 
 #[test]
 fn random_call_sequences_follow_the_state_machine() {
-    let seed: u64 = std::env::var("ROBOFMU_FUZZ_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(20261215);
+    let seed = fuzz_settings::seed();
     let mut rng = StdRng::seed_from_u64(seed);
     let mut calls = 0;
     for unit in UnitKind::ALL {

@@ -8,6 +8,9 @@
 //!
 //! Cases: ROBOFMU_FUZZ_URDF_CASES (default 6000); seed: ROBOFMU_FUZZ_SEED.
 
+mod common;
+
+use common::fuzz_settings;
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 use robofmu::dynamics::{aba, crba};
@@ -176,14 +179,8 @@ fn check_usable(robot: &Robot) -> Result<(), String> {
 
 #[test]
 fn mutated_urdfs_load_or_are_refused_never_panic() {
-    let cases: usize = std::env::var("ROBOFMU_FUZZ_URDF_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(6000);
-    let seed: u64 = std::env::var("ROBOFMU_FUZZ_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(20261215);
+    let cases: usize = fuzz_settings::from_env("ROBOFMU_FUZZ_URDF_CASES", 6000);
+    let seed = fuzz_settings::seed();
     let files = urdfs();
     assert!(files.len() >= 4, "{files:?}");
     // A tree with several leaves is fuzzed along a chain to each of them.

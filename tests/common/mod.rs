@@ -4,6 +4,7 @@
 
 pub mod counting_allocator;
 pub mod fmu;
+pub mod fuzz_settings;
 
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
