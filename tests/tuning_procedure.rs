@@ -103,14 +103,23 @@ fn lambda1_and_lambda2_bound_the_lyapunov_function_in_the_region() {
 /// lambda_min{P1} of (38) in closed form: 1/2 and the eigenvalues of the lower 2x2 block
 /// [[alpha kp + alpha^2 lmin / 2, -alpha lmax / 2], [-alpha lmax / 2, lmin / 2]].
 fn lambda1_paper_closed_form(alpha: f64, kp: f64, lmin: f64, lmax: f64) -> f64 {
-    let (a, b, c) = (alpha * kp + 0.5 * alpha * alpha * lmin, -0.5 * alpha * lmax, 0.5 * lmin);
+    let (a, b, c) = (
+        alpha * kp + 0.5 * alpha * alpha * lmin,
+        -0.5 * alpha * lmax,
+        0.5 * lmin,
+    );
     let lower = 0.5 * (a + c) - (0.25 * (a - c) * (a - c) + b * b).sqrt();
     lower.min(0.5)
 }
 
 #[test]
 fn lambda1_paper_is_p1s_least_eigenvalue_and_positive_exactly_when_39_holds() {
-    for (kp, lmin, lmax) in [(5.0, 0.09, 2.3), (0.3, 1.0, 1.5), (80.0, 0.02, 40.0), (1.0, 3.0, 3.3)] {
+    for (kp, lmin, lmax) in [
+        (5.0, 0.09, 2.3),
+        (0.3, 1.0, 1.5),
+        (80.0, 0.02, 40.0),
+        (1.0, 3.0, 3.3),
+    ] {
         // (39): alpha < 2 kp lmin / (lmax^2 - lmin^2), the condition for P1 > 0.
         let alpha_39 = 2.0 * kp * lmin / (lmax * lmax - lmin * lmin);
         for factor in [0.01, 0.5, 0.99, 1.01, 2.0, 100.0] {
@@ -121,7 +130,11 @@ fn lambda1_paper_is_p1s_least_eigenvalue_and_positive_exactly_when_39_holds() {
                 (lambda1 - expected).abs() <= 1e-12 * expected.abs().max(1e-3),
                 "kp {kp}, lmin {lmin}, lmax {lmax}, alpha {alpha}: {lambda1}, closed form {expected}"
             );
-            assert_eq!(lambda1 > 0.0, factor < 1.0, "(39) at alpha = {factor} times its bound");
+            assert_eq!(
+                lambda1 > 0.0,
+                factor < 1.0,
+                "(39) at alpha = {factor} times its bound"
+            );
         }
     }
 }
