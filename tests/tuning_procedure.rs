@@ -195,34 +195,29 @@ fn check_equations(b: &RegionBounds, d: &Design) {
     assert!(close(d.alpha, alpha));
     assert!(close(d.task_gain_min, kj * kj / (4.0 * g.kp)) && g.task_gain > d.task_gain_min);
     let lk = g.task_gain;
-    let p1 = Matrix3::new(
-        0.5,
-        0.0,
-        0.0,
-        0.0,
-        alpha * g.kp + alpha * alpha * lmin / 2.0,
-        -alpha * lmax / 2.0,
-        0.0,
-        -alpha * lmax / 2.0,
-        lmin / 2.0,
-    );
+    // z' P1 z <= V <= z' P2 z (38): the two differ in the eigenvalue of M on the diagonal
+    // and in the coupling off it.
+    let p = |l: f64, coupling: f64| {
+        Matrix3::new(
+            0.5,
+            0.0,
+            0.0,
+            0.0,
+            alpha * g.kp + alpha * alpha * l / 2.0,
+            coupling,
+            0.0,
+            coupling,
+            l / 2.0,
+        )
+    };
+    let p1 = p(lmin, -alpha * lmax / 2.0);
     let block = Matrix2::new(
         alpha * g.kp + alpha * alpha * lmin / 2.0,
         alpha * lmin / 2.0,
         alpha * lmin / 2.0,
         lmin / 2.0,
     );
-    let p2 = Matrix3::new(
-        0.5,
-        0.0,
-        0.0,
-        0.0,
-        alpha * g.kp + alpha * alpha * lmax / 2.0,
-        alpha * lmax / 2.0,
-        0.0,
-        alpha * lmax / 2.0,
-        lmax / 2.0,
-    );
+    let p2 = p(lmax, alpha * lmax / 2.0);
     let q = Matrix3::new(lk, 0.0, -kj / 2.0, 0.0, alpha * d.ki, 0.0, -kj / 2.0, 0.0, g.kp);
     assert!(close(d.lambda1_paper, p1.symmetric_eigenvalues().min()) || d.lambda1_paper.abs() < 1e-12);
     assert!(close(d.lambda1, block.symmetric_eigenvalues().min().min(0.5)));
