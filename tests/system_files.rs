@@ -177,6 +177,13 @@ fn sections(p: &LoopParameters) -> BTreeMap<UnitKind, BTreeMap<String, Start>> {
         .collect()
 }
 
+/// Why the unit values of `p` do not read back once `unit`'s `name` is set to `value`.
+fn refusal_with(p: &LoopParameters, unit: UnitKind, name: &str, value: Start) -> String {
+    let mut values = sections(p);
+    values.get_mut(&unit).unwrap().insert(name.into(), value);
+    LoopParameters::from_unit_values(&values, 2, 2).unwrap_err()
+}
+
 #[test]
 fn loop_parameters_read_back_from_the_units_start_values() {
     let p = parameters();
@@ -186,12 +193,7 @@ fn loop_parameters_read_back_from_the_units_start_values() {
 #[test]
 fn unit_values_that_do_not_fit_are_named() {
     let p = parameters();
-    let mut unknown = sections(&p);
-    unknown
-        .get_mut(&UnitKind::Rmrc)
-        .unwrap()
-        .insert("K[3]".into(), Start::Real(1.0));
-    let e = LoopParameters::from_unit_values(&unknown, 2, 2).unwrap_err();
+    let e = refusal_with(&p, UnitKind::Rmrc, "K[3]", Start::Real(1.0));
     assert!(
         e.starts_with("unknown Rmrc value 'K[3]'; the design's Rmrc values are K[1], K[2]"),
         "{e}"
@@ -202,23 +204,13 @@ fn unit_values_that_do_not_fit_are_named() {
     let e = LoopParameters::from_unit_values(&missing, 2, 2).unwrap_err();
     assert_eq!(e, "PiDrive has no xi0[2] (xi0 has 2 entries)");
 
-    let mut disagree = sections(&p);
-    disagree
-        .get_mut(&UnitKind::DrivenManipulator)
-        .unwrap()
-        .insert("kp[1]".into(), Start::Real(1.0));
-    let e = LoopParameters::from_unit_values(&disagree, 2, 2).unwrap_err();
+    let e = refusal_with(&p, UnitKind::DrivenManipulator, "kp[1]", Start::Real(1.0));
     assert!(
         e.starts_with("DrivenManipulator.kp[1] = Real(1.0) differs from Real(500.0)"),
         "{e}"
     );
 
-    let mut not_a_shape = sections(&p);
-    not_a_shape
-        .get_mut(&UnitKind::Trajectory)
-        .unwrap()
-        .insert("shape".into(), Start::Integer(7));
-    let e = LoopParameters::from_unit_values(&not_a_shape, 2, 2).unwrap_err();
+    let e = refusal_with(&p, UnitKind::Trajectory, "shape", Start::Integer(7));
     assert!(
         e.contains("Trajectory.shape = 7 is not 0 (constant), 1 (circle) or 2 (quintic)"),
         "{e}"
