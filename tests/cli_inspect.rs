@@ -2,16 +2,10 @@
 
 mod common;
 
+use common::cli::{assert_contains_all, robofmu, robofmu_line, stderr_of_exit};
 use common::repo_path;
 use serde_json::Value;
-use std::process::{Command, Output};
-
-fn robofmu(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_robofmu"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use std::process::Output;
 
 fn inspect(args: &[&str]) -> Output {
     robofmu(&[&["inspect"], args].concat())
@@ -58,7 +52,7 @@ fn default_robot_is_the_puma_560() {
     let out = inspect(&[]);
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.contains("puma560") && text.contains("6 DoF"), "{text}");
+    assert_contains_all(&text, &["puma560", "6 DoF"]);
     for k in 1..=6 {
         assert!(text.contains(&format!("joint_{k}")), "{text}");
     }
@@ -101,83 +95,45 @@ fn bad_vectors_exit_with_code_2_naming_the_option() {
 
 #[test]
 fn model_errors_name_the_file_and_exit_1() {
-    let out = inspect(&["--robot", "does/not/exist.urdf"]);
-    assert_eq!(out.status.code(), Some(1));
-    assert!(
-        String::from_utf8(out.stderr)
-            .unwrap()
-            .contains("does/not/exist.urdf")
-    );
+    let stderr = stderr_of_exit(inspect(&["--robot", "does/not/exist.urdf"]), 1);
+    assert!(stderr.contains("does/not/exist.urdf"), "{stderr}");
     let tree = repo_path("tests/data/tree_arm.urdf");
-    let out = inspect(&["--robot", &tree]);
-    assert_eq!(out.status.code(), Some(1));
-    let stderr = String::from_utf8(out.stderr).unwrap();
-    assert!(
-        stderr.contains("--tip") && stderr.contains("tool") && stderr.contains("camera"),
-        "{stderr}"
-    );
+    let stderr = stderr_of_exit(inspect(&["--robot", &tree]), 1);
+    assert_contains_all(&stderr, &["--tip", "tool", "camera"]);
 }
 
 #[test]
 fn clap_errors_keep_the_missing_arguments_the_usage_and_a_hint_for_negative_numbers() {
-    let out = robofmu(&["tune", "--task", "pose", "--tube", "0.05"]);
-    let stderr = String::from_utf8(out.stderr).unwrap();
-    assert_eq!(out.status.code(), Some(2), "{stderr}");
-    for part in [
-        "required arguments were not provided",
-        "--trajectory <SPEC>",
-        "Usage: robofmu tune",
-    ] {
-        assert!(stderr.contains(part), "{part}: {stderr}");
-    }
-    let out = robofmu(&[
-        "tune",
-        "--task",
-        "pose",
-        "--tube",
-        "0.05",
-        "--trajectory",
-        "default",
-        "--kp",
-        "-1",
-    ]);
-    let stderr = String::from_utf8(out.stderr).unwrap();
-    assert_eq!(out.status.code(), Some(2), "{stderr}");
-    assert!(
-        stderr.contains("unexpected argument '-1'") && stderr.contains("--kp=-1"),
-        "{stderr}"
+    let stderr = stderr_of_exit(robofmu_line("tune --task pose --tube 0.05"), 2);
+    assert_contains_all(
+        &stderr,
+        &[
+            "required arguments were not provided",
+            "--trajectory <SPEC>",
+            "Usage: robofmu tune",
+        ],
     );
+    let out = robofmu_line("tune --task pose --tube 0.05 --trajectory default --kp -1");
+    let stderr = stderr_of_exit(out, 2);
+    assert_contains_all(&stderr, &["unexpected argument '-1'", "--kp=-1"]);
 }
 
 #[test]
 fn a_misspelt_tip_gets_the_closest_link_of_the_tree() {
     let ur5 = repo_path("robots/ur5.urdf");
-    let out = inspect(&["--robot", &ur5, "--tip", "Wrist_3_Link"]);
-    let stderr = String::from_utf8(out.stderr).unwrap();
-    assert_eq!(out.status.code(), Some(1), "{stderr}");
-    assert!(
-        stderr.contains("did you mean 'wrist_3_link'?") && stderr.contains("leaf links are: tool0"),
-        "{stderr}"
+    let stderr = stderr_of_exit(inspect(&["--robot", &ur5, "--tip", "Wrist_3_Link"]), 1);
+    assert_contains_all(
+        &stderr,
+        &["did you mean 'wrist_3_link'?", "leaf links are: tool0"],
     );
 }
 
 #[test]
 fn a_misspelt_trajectory_key_is_named_with_the_valid_ones() {
-    let out = robofmu(&[
-        "tune",
-        "--task",
-        "position",
-        "--tube",
-        "0.05",
-        "--z0",
-        "0.001",
-        "--trajectory",
-        "shape=circle;xo=0.4,0.1,0.3;radius=0.05;period=4;axes=1,2",
-    ]);
-    let stderr = String::from_utf8(out.stderr).unwrap();
-    assert_eq!(out.status.code(), Some(2), "{stderr}");
-    assert!(
-        stderr.contains("unknown trajectory key 'xo'") && stderr.contains("shape, x0, x1, radius"),
-        "{stderr}"
+    let out = robofmu_line(
+        "tune --task position --tube 0.05 --z0 0.001 \
+         --trajectory shape=circle;xo=0.4,0.1,0.3;radius=0.05;period=4;axes=1,2",
     );
+    let stderr = stderr_of_exit(out, 2);
+    assert_contains_all(&stderr, &["unknown trajectory key 'xo'", "shape, x0, x1, radius"]);
 }

@@ -2,23 +2,18 @@
 //! parameter file for the FMUs, the redundant-arm caveat, and failures with the
 //! condition that failed.
 
+mod common;
 mod tuning_cases;
 
+use common::cli::{assert_contains_all, robofmu};
 use robofmu::design_file::DesignFile;
 use robofmu::dynamics::gravity;
 use robofmu::export_settings::sha256_hex;
 use robofmu::kinematics::{TaskKinematics, TaskSpace};
 use robofmu::{Robot, Workspace};
 use serde_json::Value;
-use std::process::{Command, Output};
+use std::process::Output;
 use tuning_cases::{CICESE_CIRCLE, PUMA_CIRCLE};
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_robofmu"))
-        .args(args)
-        .output()
-        .unwrap()
-}
 
 fn robot(name: &str) -> String {
     format!("{}/robots/{name}", env!("CARGO_MANIFEST_DIR"))
@@ -43,16 +38,22 @@ fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
+/// The JSON a successful run printed.
+#[track_caller]
+fn json_of(out: &Output) -> Value {
+    assert!(out.status.success(), "{}", stderr(out));
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
 #[test]
 fn bounds_json_names_every_bound_and_where_it_was_found() {
     let urdf = robot("cicese_2dof.urdf");
     let mut args = cicese_args("bounds", &urdf);
     args.push("--json");
-    let out = run(&args);
-    assert!(out.status.success(), "{}", stderr(&out));
+    let out = robofmu(&args);
+    let json = json_of(&out);
     // No progress bar when stdout is not a terminal.
     assert!(out.stderr.is_empty(), "{}", stderr(&out));
-    let json: Value = serde_json::from_slice(&out.stdout).unwrap();
     for key in [
         "lambda_min_M",
         "lambda_max_M",
@@ -81,12 +82,9 @@ fn bounds_json_names_every_bound_and_where_it_was_found() {
     assert!(kjp["t"].as_f64().unwrap() >= 0.0);
     assert_eq!(json["redundant"], false);
 
-    let table = run(&cicese_args("bounds", &urdf));
+    let table = robofmu(&cicese_args("bounds", &urdf));
     let text = String::from_utf8(table.stdout).unwrap();
-    assert!(
-        text.contains("kdJp is not a constant") && text.contains("at t = "),
-        "{text}"
-    );
+    assert_contains_all(&text, &["kdJp is not a constant", "at t = "]);
 }
 
 #[test]
@@ -96,9 +94,7 @@ fn tune_writes_every_quantity_and_the_fmu_parameters() {
     let params_arg = params.to_str().unwrap();
     let mut args = cicese_args("tune", &urdf);
     args.extend(["--z0", "0.001", "--search", "--json", "--params-out", params_arg]);
-    let out = run(&args);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let json: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let json = json_of(&robofmu(&args));
     for key in [
         "kM",
         "kC",
@@ -207,7 +203,7 @@ fn tune_writes_every_quantity_and_the_fmu_parameters() {
 #[test]
 fn tuning_a_redundant_arm_prints_the_caveat() {
     let urdf = robot("puma560.urdf");
-    let out = run(&[
+    let out = robofmu(&[
         "tune",
         "--robot",
         &urdf,
@@ -224,15 +220,16 @@ fn tuning_a_redundant_arm_prints_the_caveat() {
     ]);
     assert!(out.status.success(), "{}", stderr(&out));
     let text = String::from_utf8(out.stdout).unwrap();
-    for expected in [
-        "caveat (n > m",
-        "lambda1 (paper)",
-        "h (Gauss-Seidel)",
-        "sigma",
-        "gamma",
-    ] {
-        assert!(text.contains(expected), "{expected}:\n{text}");
-    }
+    assert_contains_all(
+        &text,
+        &[
+            "caveat (n > m",
+            "lambda1 (paper)",
+            "h (Gauss-Seidel)",
+            "sigma",
+            "gamma",
+        ],
+    );
 }
 
 #[test]
@@ -247,7 +244,7 @@ fn failures_name_the_condition() {
     ] {
         let mut args = cicese_args("tune", &urdf);
         args.extend(extra.iter().copied());
-        let out = run(&args);
+        let out = robofmu(&args);
         assert_eq!(out.status.code(), Some(code), "{extra:?}: {}", stderr(&out));
         assert!(stderr(&out).contains(condition), "{extra:?}: {}", stderr(&out));
     }

@@ -2,6 +2,7 @@
 
 #![allow(dead_code)]
 
+pub mod cli;
 pub mod counting_allocator;
 pub mod fmu;
 pub mod fuzz_settings;
