@@ -4,13 +4,17 @@
 //! solution, the derivatives of J and J^+, the ideal motion's acceleration (E4) and
 //! torque split, monotonicity in gamma (R7) and the leading order at large gamma (R8).
 
+mod tuning_cases;
+
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
+use robofmu::Workspace;
 use robofmu::control::trajectory::Trajectory;
 use robofmu::dynamics::coriolis_matrix;
-use robofmu::kinematics::{TaskKinematics, TaskSpace, jacobian_derivatives};
+use robofmu::kinematics::{TaskKinematics, jacobian_derivatives};
 use robofmu::progress::Silent;
+use robofmu::tuning::Sampling;
 use robofmu::tuning::certificate::comparison::{
     comparison_solution, leading_minors, least_invariant_box, perron_pair, perron_settling_time,
     settling_time,
@@ -20,8 +24,10 @@ use robofmu::tuning::certificate::{
     CertificateProblem, ETA, GainPattern, IdealMotion, NullSpace, certificate_bounds, certify,
     gamma_for_target, threshold_gamma,
 };
-use robofmu::tuning::{Region, Sampling};
-use robofmu::{Robot, Workspace};
+use tuning_cases::{Case, case};
+
+/// The tube of every case here.
+const TUBE: f64 = 0.02;
 
 /// Enough for the identities tested here (the values themselves are not).
 const LIGHT: Sampling = Sampling {
@@ -31,60 +37,48 @@ const LIGHT: Sampling = Sampling {
     climb_halvings: 3,
 };
 
-struct Case {
-    robot: Robot,
-    space: TaskSpace,
-    trajectory: Trajectory,
-    q0: Vec<f64>,
-}
-
-fn case(urdf: &str, space: &str, spec: &str, q0: &[f64]) -> Case {
-    let robot = Robot::from_urdf_file(format!("{}/robots/{urdf}", env!("CARGO_MANIFEST_DIR")), None).unwrap();
-    let space: TaskSpace = space.parse().unwrap();
-    Case {
-        trajectory: Trajectory::parse(spec, space.dim()).unwrap(),
-        robot,
-        space,
-        q0: q0.to_vec(),
-    }
-}
-
 /// The cases of docs/certificate.md section 9 (rigid joints).
 fn cicese() -> Case {
     case(
-        "cicese_2dof.urdf",
+        "cicese",
+        "robots/cicese_2dof.urdf",
         "planar-xz",
         "shape=circle;x0=-0.56,-0.28;radius=0.05;period=4;axes=1,2",
         &[0.3, 1.6],
+        TUBE,
     )
 }
 
 fn puma() -> Case {
     case(
-        "puma560.urdf",
+        "puma560",
+        "robots/puma560.urdf",
         "position",
         "shape=circle;x0=0.635,-0.15,0.112;radius=0.05;period=4;axes=1,3",
         &[0.0, 0.8, -2.8, 0.2, -0.7, 0.3],
+        TUBE,
     )
 }
 
 fn ur5() -> Case {
     case(
-        "ur5.urdf",
+        "ur5",
+        "robots/ur5.urdf",
         "pose",
         "shape=circle;x0=0.5446,0.1092,0.2353,2.9783,-0.0502,-1.8667;radius=0.05;period=4;axes=1,2",
         &[0.0, -1.2, 1.6, -1.8, -std::f64::consts::FRAC_PI_2, 0.3],
+        TUBE,
     )
 }
 
 impl Case {
-    fn bounds(&self, task_gain: f64) -> CertificateBounds {
+    fn certificate_bounds(&self, task_gain: f64) -> CertificateBounds {
         let problem = CertificateProblem {
             robot: &self.robot,
             space: self.space,
             trajectory: &self.trajectory,
             q0: self.q0.clone(),
-            tube_radius: 0.02,
+            tube_radius: self.tube,
             task_gain,
             free_joint_radius: 0.02,
         };
@@ -95,16 +89,7 @@ impl Case {
     fn region_points(&self, count: usize, seed: u64) -> Vec<(f64, Vec<f64>)> {
         let mut rng = StdRng::seed_from_u64(seed);
         let mut ws = Workspace::new(&self.robot);
-        let mut region = Region::new(
-            &self.robot,
-            &mut ws,
-            self.space,
-            &self.trajectory,
-            0.02,
-            &self.q0,
-            32,
-        )
-        .unwrap();
+        let mut region = self.region(&mut ws, 32);
         let centres = region.centre.clone();
         let m = self.space.dim();
         (0..count)
@@ -432,7 +417,7 @@ fn pattern(kp: f64, n: usize) -> GainPattern {
 #[test]
 fn certificate_holds_from_the_threshold_up_and_its_bounds_fall_with_gamma() {
     let case = cicese();
-    let bounds = case.bounds(5.0);
+    let bounds = case.certificate_bounds(5.0);
     let pattern = pattern(8.8, 2);
     let z0 = 0.01;
     let threshold = threshold_gamma(&bounds, &pattern, z0).unwrap();
@@ -457,7 +442,7 @@ fn certificate_holds_from_the_threshold_up_and_its_bounds_fall_with_gamma() {
 #[test]
 fn ultimate_bound_tends_to_the_leading_order_of_r8() {
     for case in [cicese(), ur5()] {
-        let bounds = case.bounds(5.0);
+        let bounds = case.certificate_bounds(5.0);
         let n = case.robot.dof();
         let v = |b| bounds.value(b);
         let kp = 10.0;
@@ -483,7 +468,7 @@ fn ultimate_bound_tends_to_the_leading_order_of_r8() {
 #[test]
 fn puma_position_task_is_certified_with_its_wrist_boxed_and_other_redundant_tasks_are_refused() {
     let case = puma();
-    let bounds = case.bounds(5.0);
+    let bounds = case.certificate_bounds(5.0);
     let NullSpace::FreeJoints(free) = &bounds.null_space else {
         panic!("{:?}", bounds.null_space);
     };
@@ -495,13 +480,14 @@ fn puma_position_task_is_certified_with_its_wrist_boxed_and_other_redundant_task
     assert!(drift > c.sigma_xit && drift < 0.02);
 
     // The x-z position alone: n - m = 4, but only the wrist's three columns vanish.
+    let spec = "shape=circle;x0=0.635,0.112;radius=0.05;period=4;axes=1,2";
     let planar = Case {
         space: "planar-xz".parse().unwrap(),
-        trajectory: Trajectory::parse("shape=circle;x0=0.635,0.112;radius=0.05;period=4;axes=1,2", 2)
-            .unwrap(),
+        trajectory: Trajectory::parse(spec, 2).unwrap(),
+        spec,
         ..puma()
     };
-    let bounds = planar.bounds(5.0);
+    let bounds = planar.certificate_bounds(5.0);
     assert!(matches!(
         bounds.null_space,
         NullSpace::Unsupported { needed: 4, .. }
@@ -515,21 +501,21 @@ fn puma_position_task_is_certified_with_its_wrist_boxed_and_other_redundant_task
 fn friction_is_reported_outside_the_certificate() {
     let mut case = puma();
     let gains = pattern(10.0, 6).with_gamma(1000.0);
-    let rigid = certify(&case.bounds(5.0), &gains, 0.01).unwrap();
+    let rigid = certify(&case.certificate_bounds(5.0), &gains, 0.01).unwrap();
     assert_eq!(rigid.friction_outside, None);
     let drives = std::fs::read_to_string(format!(
         "{}/robots/puma560.drives.toml",
         env!("CARGO_MANIFEST_DIR")
     ));
     case.robot.apply_drive_file(&drives.unwrap()).unwrap();
-    let driven = certify(&case.bounds(5.0), &gains, 0.01).unwrap();
+    let driven = certify(&case.certificate_bounds(5.0), &gains, 0.01).unwrap();
     let friction = driven.friction_outside.unwrap();
     assert!(friction.viscous > 0.0 && friction.coulomb > 0.0);
 }
 
 #[test]
 fn gains_that_do_not_fit_the_bounds_are_refused_with_what_is_wrong() {
-    let bounds = cicese().bounds(5.0);
+    let bounds = cicese().certificate_bounds(5.0);
     let gains = pattern(8.8, 2).with_gamma(500.0);
     let short = CertificateGains {
         kp: vec![8.8],

@@ -1,5 +1,5 @@
-//! The tasks the tuning tests run on, and configurations of their regions drawn at
-//! random, independently of the bounds' own (Halton and hill-climbing) sampling.
+//! The tasks the tuning tests and benches run on, and configurations of their regions
+//! drawn at random, independently of the bounds' own (Halton and hill-climbing) sampling.
 
 #![allow(dead_code)]
 
@@ -41,9 +41,25 @@ impl Case {
         self.try_bounds(self.tube)
             .unwrap_or_else(|e| panic!("{}: {e}", self.name))
     }
+
+    /// The region of the case's own tube, with `times` centres along the trajectory.
+    pub fn region(&self, ws: &mut Workspace, times: usize) -> Region<'_> {
+        Region::new(
+            &self.robot,
+            ws,
+            self.space,
+            &self.trajectory,
+            self.tube,
+            &self.q0,
+            times,
+        )
+        .unwrap()
+    }
 }
 
-fn case(name: &'static str, urdf: &str, space: &str, spec: &'static str, q0: &[f64], tube: f64) -> Case {
+/// The robot of `urdf` (relative to the crate's folder) on the trajectory `spec` in
+/// `space`, from `q0`, in a tube of radius `tube`.
+pub fn case(name: &'static str, urdf: &str, space: &str, spec: &'static str, q0: &[f64], tube: f64) -> Case {
     let robot = Robot::from_urdf_file(format!("{}/{urdf}", env!("CARGO_MANIFEST_DIR")), None).unwrap();
     let space: TaskSpace = space.parse().unwrap();
     Case {
@@ -119,16 +135,7 @@ pub fn unit(rng: &mut StdRng, n: usize) -> Vec<f64> {
 pub fn random_region_points(case: &Case, radius: f64, count: usize, seed: u64) -> Vec<RegionPoint> {
     let mut rng = StdRng::seed_from_u64(seed);
     let mut ws = Workspace::new(&case.robot);
-    let mut region = Region::new(
-        &case.robot,
-        &mut ws,
-        case.space,
-        &case.trajectory,
-        case.tube,
-        &case.q0,
-        64,
-    )
-    .unwrap();
+    let mut region = case.region(&mut ws, 64);
     let (t0, t1) = region.pass();
     let centres = region.centre.clone();
     let mut task = TaskKinematics::new(case.space, &case.robot);
