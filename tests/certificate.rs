@@ -529,26 +529,19 @@ fn gains_that_do_not_fit_the_bounds_are_refused_with_what_is_wrong() {
             required: 2
         })
     ));
+    // A task gain other than the bounds' K, and a negative kp_i + gamma_i.
     let other_k = CertificateGains {
         task_gain: 2.0,
         ..gains.clone()
     };
-    assert!(
-        certify(&bounds, &other_k, 0.01)
-            .unwrap_err()
-            .to_string()
-            .contains("K = 5")
-    );
     let negative = CertificateGains {
         gamma: vec![500.0, -9.0],
         ..gains.clone()
     };
-    assert!(
-        certify(&bounds, &negative, 0.01)
-            .unwrap_err()
-            .to_string()
-            .contains("kp_2 + gamma_2")
-    );
+    for (wrong, named) in [(other_k, "K = 5"), (negative, "kp_2 + gamma_2")] {
+        let error = certify(&bounds, &wrong, 0.01).unwrap_err().to_string();
+        assert!(error.contains(named), "{error}");
+    }
     assert!(matches!(
         certify(&bounds, &gains, 0.02),
         Err(CertificateError::StartOutsideTube { .. })
