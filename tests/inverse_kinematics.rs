@@ -30,13 +30,22 @@ fn arm(middle_limits: (f64, f64), last_limits: (f64, f64)) -> Robot {
     Robot::from_urdf_str(&text, None).unwrap()
 }
 
+/// The arm with a workspace and an inverse kinematics of its tip in the x-z plane.
+fn arm_with_solver(
+    middle_limits: (f64, f64),
+    last_limits: (f64, f64),
+) -> (Robot, Workspace, InverseKinematics) {
+    let robot = arm(middle_limits, last_limits);
+    let ws = Workspace::new(&robot);
+    let ik = InverseKinematics::new(TaskSpace::Planar([0, 2]), &robot);
+    (robot, ws, ik)
+}
+
 #[test]
 fn a_redundant_arm_reaches_the_target_within_its_limits() {
     // From a straight arm, the minimum-norm steps to a near target would bend j2 the most;
     // j2 may only bend 0.2 rad, so j1 and j3 make up for it.
-    let robot = arm((-0.2, 0.2), (-3.0, 3.0));
-    let mut ws = Workspace::new(&robot);
-    let mut ik = InverseKinematics::new(TaskSpace::Planar([0, 2]), &robot);
+    let (robot, mut ws, mut ik) = arm_with_solver((-0.2, 0.2), (-3.0, 3.0));
     let mut q = vec![0.0, 0.0, 0.0];
     let target = [0.7, -0.4];
     ik.follow(&robot, &mut ws, &target, &mut q, 0.02).unwrap();
@@ -50,10 +59,9 @@ fn a_redundant_arm_reaches_the_target_within_its_limits() {
         assert!((x - want).abs() < 1e-9);
     }
     // Without the limit the same solve bends j2 further.
-    let free = arm((-3.0, 3.0), (-3.0, 3.0));
-    let mut ik = InverseKinematics::new(TaskSpace::Planar([0, 2]), &free);
+    let (free, mut free_ws, mut ik) = arm_with_solver((-3.0, 3.0), (-3.0, 3.0));
     let mut q_free = vec![0.0, 0.0, 0.0];
-    ik.follow(&free, &mut Workspace::new(&free), &target, &mut q_free, 0.02)
+    ik.follow(&free, &mut free_ws, &target, &mut q_free, 0.02)
         .unwrap();
     assert!(
         q_free[1].abs() > 0.2,
@@ -66,9 +74,7 @@ fn a_redundant_arm_reaches_the_target_within_its_limits() {
 fn a_target_only_reachable_past_a_limit_names_the_joint() {
     // The tip 0.5 m from the base needs the arm folded: j3 at 2.6 rad with j2 straight,
     // or j2 bent; j2 may bend 0.01 rad and j3 1.5 rad.
-    let robot = arm((-0.01, 0.01), (-1.5, 1.5));
-    let mut ws = Workspace::new(&robot);
-    let mut ik = InverseKinematics::new(TaskSpace::Planar([0, 2]), &robot);
+    let (robot, mut ws, mut ik) = arm_with_solver((-0.01, 0.01), (-1.5, 1.5));
     let mut q = vec![0.0, 0.0, 0.5];
     let error = ik.solve(&robot, &mut ws, &[0.5, 0.0], &mut q).unwrap_err();
     let IkError::AtJointLimit {
