@@ -13,13 +13,12 @@
 mod common;
 
 use common::fmu::{Slave, Unpacked, log_of};
+use common::fuzz_settings;
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
-use robofmu::Robot;
 use robofmu::contract::UnitKind;
 use robofmu::fmi2::types::{FmuState, Status};
 use robofmu::fmi2::*;
-use robofmu::kinematics::TaskSpace;
 
 /// The FMI 2.0 Co-Simulation states (section 4.2.4).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -272,34 +271,17 @@ impl Harness {
     }
 }
 
-/// `tag` keeps the exports of tests running side by side apart.
-fn exported(unit: UnitKind, tag: &str) -> Unpacked {
-    Unpacked::export(
-        &Robot::default_robot(),
-        robofmu::model::DEFAULT_ROBOT_URDF,
-        unit,
-        TaskSpace::Pose,
-        tag,
-    )
-}
-
 fn sequences() -> usize {
-    std::env::var("ROBOFMU_FUZZ_SEQUENCES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(1000)
+    fuzz_settings::from_env("ROBOFMU_FUZZ_SEQUENCES", 1000)
 }
 
 #[test]
 fn random_call_sequences_follow_the_state_machine() {
-    let seed: u64 = std::env::var("ROBOFMU_FUZZ_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(20261215);
+    let seed = fuzz_settings::seed();
     let mut rng = StdRng::seed_from_u64(seed);
     let mut calls = 0;
     for unit in UnitKind::ALL {
-        let fmu = exported(unit, "fuzz-random");
+        let fmu = Unpacked::export_default_robot(unit, "fuzz-random");
         for k in 0..sequences() {
             let tag = format!("fuzz-{unit}-{k}");
             let mut h = Harness::new(
@@ -364,7 +346,7 @@ fn the_regression_corpus_replays() {
             .parse()
             .unwrap();
         let tag = format!("corpus-{}", file.file_stem().unwrap().to_string_lossy());
-        let mut h = Harness::new(unit, exported(unit, &tag), &tag);
+        let mut h = Harness::new(unit, Unpacked::export_default_robot(unit, &tag), &tag);
         let mut last = Status::Ok;
         for line in lines {
             let words: Vec<&str> = line.split_whitespace().collect();

@@ -2,8 +2,10 @@
 
 #![allow(dead_code)]
 
+pub mod cli;
 pub mod counting_allocator;
 pub mod fmu;
+pub mod fuzz_settings;
 
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
