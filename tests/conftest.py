@@ -3,6 +3,7 @@
 import json
 import re
 import subprocess
+import zipfile
 from ctypes import byref
 from importlib.metadata import distribution
 from pathlib import Path
@@ -32,6 +33,43 @@ def format_vector(values):
     return ",".join(repr(float(v)) for v in values)
 
 
+def checked_run(args, allowed=(0,), env=None):
+    """The finished process of `args`; an AssertionError naming the command when its exit code is not allowed."""
+    args = [str(arg) for arg in args]
+    result = subprocess.run(args, capture_output=True, text=True, env=env)
+    if result.returncode not in allowed:
+        raise AssertionError(f"`{' '.join(args)}` exited with {result.returncode}:\n{result.stderr}")
+    return result
+
+
+class Once:
+    """Results by key, each computed once per session. A failure (AssertionError) is kept: it fails
+    every test that asks for the result, without running it again."""
+
+    def __init__(self):
+        self.results = {}
+
+    def __call__(self, key, compute):
+        if key not in self.results:
+            try:
+                self.results[key] = compute()
+            except AssertionError as error:
+                self.results[key] = error
+        if isinstance(self.results[key], AssertionError):
+            raise self.results[key]
+        return self.results[key]
+
+
+def rewritten(archive, target, member, edit):
+    """Writes the zip `target`: `archive` (an .fmu or .ssp) with the bytes of `member` replaced by
+    edit(bytes); returns `target`."""
+    with zipfile.ZipFile(archive) as source, zipfile.ZipFile(target, "w") as out:
+        for item in source.infolist():
+            content = source.read(item)
+            out.writestr(item, edit(content) if item.filename == member else content)
+    return target
+
+
 def run_inspect(binary, robot, q, qd=None, qdd=None, tau=None, tip=None, task=None, gravity=None):
     args = [str(binary), "inspect", "--robot", str(robot)]
     if tip is not None:
@@ -42,12 +80,7 @@ def run_inspect(binary, robot, q, qd=None, qdd=None, tau=None, tip=None, task=No
     for flag, values in (("q", q), ("qd", qd), ("qdd", qdd), ("tau", tau), ("gravity", gravity)):
         if values is not None:
             args.append(f"--{flag}={format_vector(values)}")
-    result = subprocess.run(args, capture_output=True, text=True)
-    if result.returncode != 0:
-        raise AssertionError(
-            f"`{' '.join(args)}` exited with {result.returncode}:\n{result.stderr}"
-        )
-    return json.loads(result.stdout)
+    return json.loads(checked_run(args).stdout)
 
 
 @pytest.fixture(scope="session")
@@ -129,29 +162,18 @@ def export(binary, robot, task, out_dir, extra=()):
             "--name", robot]
     if robot in ERD_ARMS:
         args += ["--tip", ERD_ARMS[robot][1]]
-    args += list(extra)
-    result = subprocess.run(args, capture_output=True, text=True)
-    if result.returncode != 0:
-        raise AssertionError(f"`{' '.join(args)}` exited with {result.returncode}:\n{result.stderr}")
+    checked_run([*args, *extra])
     return Export(out_dir, robot)
 
 
 @pytest.fixture(scope="session")
 def exported(robofmu, tmp_path_factory):
     """`exported(robot="puma560", task="pose", extra=())` -> Export; each export runs once per session."""
-    exports = {}
+    once = Once()
 
     def exported_once(robot="puma560", task="pose", extra=()):
-        key = (robot, task, tuple(extra))
-        if key not in exports:
-            try:
-                exports[key] = export(robofmu, robot, task, tmp_path_factory.mktemp(f"export_{robot}_{task}"), extra)
-            except AssertionError as error:
-                exports[key] = error
-        # A failed export fails every test that needs it, without running it again.
-        if isinstance(exports[key], AssertionError):
-            raise exports[key]
-        return exports[key]
+        return once((robot, task, tuple(extra)),
+                    lambda: export(robofmu, robot, task, tmp_path_factory.mktemp(f"export_{robot}_{task}"), extra))
 
     return exported_once
 
@@ -354,10 +376,7 @@ def loop_settings(system_kind, q0=None, qd0=None, gravity=None, kp=None, ki=None
 
 def simulate(binary, system, *args, env=None):
     """`robofmu simulate SYSTEM --json ARGS` -> (summary dict, completed process); the run must succeed."""
-    command = [str(binary), "simulate", str(system), "--json", *map(str, args)]
-    result = subprocess.run(command, capture_output=True, text=True, env=env)
-    if result.returncode != 0:
-        raise AssertionError(f"`{' '.join(command)}` exited with {result.returncode}:\n{result.stderr}")
+    result = checked_run([binary, "simulate", system, "--json", *args], env=env)
     return json.loads(result.stdout), result
 
 
@@ -368,26 +387,18 @@ def tune(robofmu, tmp_path_factory):
     robot names robots/<robot>.urdf; trajectory is the --trajectory spec; extra are more flags
     (e.g. ["--search"]). The params file is what `--params-out` wrote. Each design runs once.
     """
-    designs = {}
+    once = Once()
 
     def tuned(robot, task, trajectory, tube, z0, q0=None, extra=()):
-        key = (robot, task, trajectory, tube, z0, None if q0 is None else tuple(q0), tuple(extra))
-        if key not in designs:
+        def design():
             params = tmp_path_factory.mktemp(f"tune_{robot}") / "params.json"
-            args = [str(robofmu), "tune", "--robot", str(ROBOTS_DIR / f"{robot}.urdf"), "--task", task]
-            args += [f"--trajectory={trajectory}", f"--tube={tube!r}", f"--z0={z0!r}", "--json"]
-            args += ["--params-out", str(params)]
+            args = [robofmu, "tune", "--robot", ROBOTS_DIR / f"{robot}.urdf", "--task", task,
+                    f"--trajectory={trajectory}", f"--tube={tube!r}", f"--z0={z0!r}", "--json", "--params-out", params]
             if q0 is not None:
                 args.append(f"--q0={format_vector(q0)}")
-            args += list(extra)
-            result = subprocess.run(args, capture_output=True, text=True)
-            if result.returncode != 0:
-                designs[key] = AssertionError(f"`{' '.join(args)}` exited with {result.returncode}:\n{result.stderr}")
-            else:
-                designs[key] = (json.loads(result.stdout), params)
-        if isinstance(designs[key], AssertionError):
-            raise designs[key]
-        return designs[key]
+            return json.loads(checked_run([*args, *extra]).stdout), params
+
+        return once((robot, task, trajectory, tube, z0, None if q0 is None else tuple(q0), tuple(extra)), design)
 
     return tuned
 
@@ -398,21 +409,18 @@ def certificate(robofmu):
     `robofmu certificate --json` (robot names robots/<robot>.urdf; extra are more flags, e.g.
     ["--drives", "none", "--gamma", "300"]). Each run happens once per session; the command may
     exit 1 (a requested certificate failed) and still print its JSON."""
-    runs = {}
+    once = Once()
 
     def certified(robot, task, trajectory, tube, q0, K, alpha, kp, z0, extra=()):
-        key = (robot, task, trajectory, tube, tuple(q0), K, alpha, kp, z0, tuple(extra))
-        if key not in runs:
-            args = [str(robofmu), "certificate", "--robot", str(ROBOTS_DIR / f"{robot}.urdf"), "--task", task,
-                    f"--trajectory={trajectory}", f"--tube={tube!r}", f"--q0={format_vector(q0)}", f"--K={K!r}",
-                    f"--alpha={alpha!r}", f"--kp={kp!r}", f"--z0={z0!r}", "--json", *extra]
-            result = subprocess.run(args, capture_output=True, text=True)
-            if result.returncode not in (0, 1) or not result.stdout:
-                runs[key] = AssertionError(f"`{' '.join(args)}` exited with {result.returncode}:\n{result.stderr}")
-            else:
-                runs[key] = json.loads(result.stdout)
-        if isinstance(runs[key], AssertionError):
-            raise runs[key]
-        return runs[key]
+        args = [robofmu, "certificate", "--robot", ROBOTS_DIR / f"{robot}.urdf", "--task", task,
+                f"--trajectory={trajectory}", f"--tube={tube!r}", f"--q0={format_vector(q0)}", f"--K={K!r}",
+                f"--alpha={alpha!r}", f"--kp={kp!r}", f"--z0={z0!r}", "--json", *extra]
+
+        def run():
+            result = checked_run(args, allowed=(0, 1))
+            assert result.stdout, f"`robofmu certificate` printed no JSON:\n{result.stderr}"
+            return json.loads(result.stdout)
+
+        return once((robot, task, trajectory, tube, tuple(q0), K, alpha, kp, z0, tuple(extra)), run)
 
     return certified

@@ -18,7 +18,7 @@ import pinocchio as pin
 import pytest
 from fmpy.validation import validate_fmu
 
-from conftest import FMU_KINDS, ROBOTS_DIR
+from conftest import FMU_KINDS, ROBOTS_DIR, rewritten
 
 TASK_DIMENSIONS = {"pose": 6, "position": 3, "planar-xy": 2, "planar-xz": 2, "planar-yz": 2}
 EXPORTS = [
@@ -91,23 +91,15 @@ def spec_variables(kind, n, task):
             table[f"K[{j}]"] = ("Real", "parameter", "tunable", "1/s")
         table["damping"] = ("Real", "parameter", "tunable", None)
     elif kind == "PiDrive":
-        joint_vector("vd", "input", "continuous", "rad/s")
+        pi_law(joint_vector)
         joint_vector("qd", "input", "continuous", "rad/s")
-        joint_vector("tau", "output", "continuous", "N.m")
-        joint_vector("v_err", "output", "continuous", "rad/s")
         joint_vector("tau_max", "parameter", "tunable", "N.m")
-        joint_vector("xi", "local", "continuous", "rad")
-        drive_gains(joint_vector)
         table["limit_torque"] = ("Boolean", "parameter", "tunable", None)
     elif kind in ("Manipulator", "DrivenManipulator"):
         if kind == "Manipulator":
             joint_vector("tau", "input", "continuous", "N.m")
         else:
-            joint_vector("vd", "input", "continuous", "rad/s")
-            joint_vector("tau", "output", "continuous", "N.m")
-            joint_vector("v_err", "output", "continuous", "rad/s")
-            joint_vector("xi", "local", "continuous", "rad")
-            drive_gains(joint_vector)
+            pi_law(joint_vector)
             table["tolerance"] = ("Real", "parameter", "fixed", None)
             table["next_substep"] = ("Real", "local", "continuous", "s")
         joint_vector("q", "output", "continuous", "rad")
@@ -131,8 +123,13 @@ def spec_variables(kind, n, task):
     return table
 
 
-def drive_gains(joint_vector):
-    """kp, ki, gamma (tunable, per joint) and the initial integral state xi0."""
+def pi_law(joint_vector):
+    """The PI law's variables, the PiDrive's and the DrivenManipulator's alike: vd in, tau and v_err
+    out, the integral xi, the gains kp, ki, gamma (tunable, per joint) and the initial integral xi0."""
+    joint_vector("vd", "input", "continuous", "rad/s")
+    joint_vector("tau", "output", "continuous", "N.m")
+    joint_vector("v_err", "output", "continuous", "rad/s")
+    joint_vector("xi", "local", "continuous", "rad")
     joint_vector("kp", "parameter", "tunable", "N.m.s/rad")
     joint_vector("ki", "parameter", "tunable", "N.m/rad")
     joint_vector("gamma", "parameter", "tunable", "N.m.s/rad")
@@ -190,13 +187,7 @@ def test_robofmu_info_names_robot_and_variables(fmu, model_description, robofmu)
 def test_robofmu_validate_rejects_a_broken_fmu(exported_fmus, robofmu, tmp_path):
     """A validator that passes everything is no check: a truncated modelDescription.xml must fail."""
     original = exported_fmus("puma560", "pose")["Rmrc"]
-    broken = tmp_path / original.name
-    with zipfile.ZipFile(original) as source, zipfile.ZipFile(broken, "w") as target:
-        for item in source.infolist():
-            content = source.read(item)
-            if item.filename == "modelDescription.xml":
-                content = content[: len(content) // 2]
-            target.writestr(item, content)
+    broken = rewritten(original, tmp_path / original.name, "modelDescription.xml", lambda xml: xml[: len(xml) // 2])
     result = subprocess.run([robofmu, "validate", broken], capture_output=True, text=True)
     assert result.returncode != 0, f"`robofmu validate` accepted a truncated modelDescription.xml:\n{result.stdout}"
     assert result.stderr.strip() or result.stdout.strip(), "`robofmu validate` failed without saying why"
@@ -207,15 +198,13 @@ def test_robofmu_validate_rejects_a_start_that_is_no_xs_double(exported_fmus, ro
     """fmpy's XSD check rejects start="inf" (xs:double spells it INF); robofmu validate does too, and a
     NaN start, which no simulation can start from."""
     original = exported_fmus("puma560", "pose")["PiDrive"]
-    broken = tmp_path / original.name
-    with zipfile.ZipFile(original) as source, zipfile.ZipFile(broken, "w") as target:
-        for item in source.infolist():
-            content = source.read(item)
-            if item.filename == "modelDescription.xml":
-                text = content.decode()
-                assert 'start="INF"' in text or 'start="100"' in text
-                content = text.replace('<Real unit="N.m" start="100" />', f'<Real unit="N.m" start="{start}" />', 1).encode()
-            target.writestr(item, content)
+
+    def with_the_start(xml):
+        text = xml.decode()
+        assert 'start="INF"' in text or 'start="100"' in text
+        return text.replace('<Real unit="N.m" start="100" />', f'<Real unit="N.m" start="{start}" />', 1).encode()
+
+    broken = rewritten(original, tmp_path / original.name, "modelDescription.xml", with_the_start)
     result = subprocess.run([robofmu, "validate", broken], capture_output=True, text=True)
     assert result.returncode != 0
     assert f'start="{start}"' in result.stdout + result.stderr

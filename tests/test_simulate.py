@@ -9,13 +9,12 @@ up to then still written), and every kind of bad input named.
 
 import json
 import subprocess
-import zipfile
 
 import numpy as np
 import pytest
 from matplotlib import image
 
-from conftest import REPO_ROOT, simulate
+from conftest import REPO_ROOT, rewritten, simulate
 
 
 @pytest.fixture(scope="module")
@@ -116,16 +115,14 @@ def test_a_file_that_is_no_system_is_named(robofmu, tmp_path):
 
 def test_a_system_without_a_step_asks_for_one(robofmu, puma, tmp_path):
     """An SSD without the OSP step annotation (what other tools write): --step is needed."""
-    stripped = tmp_path / "plain.ssp"
-    with zipfile.ZipFile(puma.systems["System"]) as source, zipfile.ZipFile(stripped, "w") as target:
-        for item in source.infolist():
-            content = source.read(item)
-            if item.filename == "SystemStructure.ssd":
-                text = content.decode()
-                start, end = text.index("<ssd:DefaultExperiment"), text.index("</ssd:DefaultExperiment>")
-                content = (text[:start] + '<ssd:DefaultExperiment startTime="0.0" stopTime="1.0" />'
-                           + text[end + len("</ssd:DefaultExperiment>"):]).encode()
-            target.writestr(item, content)
+
+    def without_the_step(content):
+        text = content.decode()
+        start, end = text.index("<ssd:DefaultExperiment"), text.index("</ssd:DefaultExperiment>")
+        return (text[:start] + '<ssd:DefaultExperiment startTime="0.0" stopTime="1.0" />'
+                + text[end + len("</ssd:DefaultExperiment>"):]).encode()
+
+    stripped = rewritten(puma.systems["System"], tmp_path / "plain.ssp", "SystemStructure.ssd", without_the_step)
     result = run(robofmu, stripped)
     assert result.returncode == 1 and "gives no step size" in result.stderr and "--step" in result.stderr
     summary, _ = simulate(robofmu, stripped, "--step", 1e-3)
@@ -167,23 +164,20 @@ def with_algebraic_loop(system, target):
 
     ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
           "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon"}
-    with zipfile.ZipFile(system) as source, zipfile.ZipFile(target, "w") as archive:
-        for item in source.infolist():
-            content = source.read(item)
-            if item.filename == "SystemStructure.ssd":
-                root = etree.fromstring(content)
-                drive = root.find("ssd:System/ssd:Elements/ssd:Component[@name='PiDrive']/ssd:Connectors", ns)
-                for connection in root.iterfind("ssd:System/ssd:Connections/ssd:Connection", ns):
-                    if connection.get("endElement") == "Rmrc" and connection.get("endConnector").startswith("q["):
-                        index = connection.get("endConnector")[2:-1]
-                        connection.set("startElement", "PiDrive")
-                        connection.set("startConnector", f"v_err[{index}]")
-                        connector = etree.SubElement(drive, f"{{{ns['ssd']}}}Connector", name=f"v_err[{index}]",
-                                                     kind="output")
-                        etree.SubElement(connector, f"{{{ns['ssc']}}}Real", unit="rad/s")
-                content = etree.tostring(root, xml_declaration=True, encoding="UTF-8")
-            archive.writestr(item, content)
-    return target
+
+    def rewired(content):
+        root = etree.fromstring(content)
+        drive = root.find("ssd:System/ssd:Elements/ssd:Component[@name='PiDrive']/ssd:Connectors", ns)
+        for connection in root.iterfind("ssd:System/ssd:Connections/ssd:Connection", ns):
+            if connection.get("endElement") == "Rmrc" and connection.get("endConnector").startswith("q["):
+                index = connection.get("endConnector")[2:-1]
+                connection.set("startElement", "PiDrive")
+                connection.set("startConnector", f"v_err[{index}]")
+                connector = etree.SubElement(drive, f"{{{ns['ssd']}}}Connector", name=f"v_err[{index}]", kind="output")
+                etree.SubElement(connector, f"{{{ns['ssc']}}}Real", unit="rad/s")
+        return etree.tostring(root, xml_declaration=True, encoding="UTF-8")
+
+    return rewritten(system, target, "SystemStructure.ssd", rewired)
 
 
 def test_an_algebraic_loop_is_named_and_broken_the_same_way_by_both_masters(robofmu, exported, tmp_path):

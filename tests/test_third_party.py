@@ -402,14 +402,21 @@ def test_derived_system_is_valid_ssp_with_the_stand_in_wired(systems, robot, swa
     assert signals == expected, f"{ssp.name}: closed-loop signals {signals}"
 
 
+def assert_simulate_runs_the_stand_in_like_robofmus_unit(derived, simulated, swap):
+    """simulate runs the system with the stand-in to the original's times and joint positions;
+    returns both runs (original, derived)."""
+    ssp = getattr(derived, swap)
+    original, run = simulated(derived.original), simulated(ssp)
+    assert run.summary["failure"] is None, run.summary["failure"]
+    np.testing.assert_array_equal(run.t, original.t, err_msg="the recorded times differ")
+    assert_agree(original.t, original.signal(*joint_position_signal(derived.original)),
+                 run.signal(*joint_position_signal(ssp)), f"simulate {ssp.name}")
+    return original, run
+
+
 @pytest.mark.parametrize("robot", ROBOTS)
 def test_simulate_runs_the_pinocchio_plant_like_the_manipulator(systems, simulated, robot):
-    derived = systems(robot)
-    original, plant = simulated(derived.original), simulated(derived.plant)
-    assert plant.summary["failure"] is None, plant.summary["failure"]
-    np.testing.assert_array_equal(plant.t, original.t, err_msg="the recorded times differ")
-    assert_agree(original.t, original.signal(*joint_position_signal(derived.original)),
-                 plant.signal(*joint_position_signal(derived.plant)), f"simulate {derived.plant.name}")
+    original, plant = assert_simulate_runs_the_stand_in_like_robofmus_unit(systems(robot), simulated, "plant")
     assert "algebraic loop" in plant.stderr and PLANT in plant.stderr, f"stderr:\n{plant.stderr}"
     assert_loops_cut_out_of_plant(plant.summary["algebraic_loops"], "simulate")
     assert original.summary["algebraic_loops"] == [], original.summary["algebraic_loops"]
@@ -418,11 +425,7 @@ def test_simulate_runs_the_pinocchio_plant_like_the_manipulator(systems, simulat
 @pytest.mark.parametrize("robot", ROBOTS)
 def test_simulate_runs_the_velocity_pi_like_the_pi_drive(systems, simulated, robot):
     derived = systems(robot)
-    original, drive = simulated(derived.original), simulated(derived.drive)
-    assert drive.summary["failure"] is None, drive.summary["failure"]
-    np.testing.assert_array_equal(drive.t, original.t, err_msg="the recorded times differ")
-    assert_agree(original.t, original.signal(*joint_position_signal(derived.original)),
-                 drive.signal(*joint_position_signal(derived.drive)), f"simulate {derived.drive.name}")
+    original, drive = assert_simulate_runs_the_stand_in_like_robofmus_unit(derived, simulated, "drive")
     # The PI's undeclared dependencies are its true ones (the torque on both inputs): no loop.
     assert drive.summary["algebraic_loops"] == [], drive.summary["algebraic_loops"]
     # The annotation's drive_integral makes simulate record the PI's local xi.
