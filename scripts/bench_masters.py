@@ -25,12 +25,13 @@ import tempfile
 import time
 from pathlib import Path
 
-REPO_ROOT = Path(__file__).resolve().parent.parent
+from robofmu_scripts import ROBOFMU, ROBOTS_DIR
+
 ROBOTS = [("cicese_2dof", "planar-xz"), ("puma560", "pose"), ("ur5", "pose")]
 
 
 def export(robofmu, robot, task, out_dir):
-    command = [str(robofmu), "export", "--robot", str(REPO_ROOT / "robots" / f"{robot}.urdf"), "--task", task,
+    command = [str(robofmu), "export", "--robot", str(ROBOTS_DIR / f"{robot}.urdf"), "--task", task,
                "--out", str(out_dir)]
     subprocess.run(command, check=True, capture_output=True)
     return out_dir / f"{robot}_System.ssp"
@@ -78,7 +79,7 @@ def main(argv=None):
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--stop", type=float, default=10.0, help="simulated seconds per run (default 10)")
     parser.add_argument("--repeat", type=int, default=5, help="runs per master and robot (default 5)")
-    parser.add_argument("--robofmu", type=Path, default=REPO_ROOT / "target" / "release" / "robofmu",
+    parser.add_argument("--robofmu", type=Path, default=ROBOFMU,
                         help="the robofmu program (default target/release/robofmu)")
     args = parser.parse_args(argv)
     if not args.robofmu.is_file():

@@ -24,8 +24,8 @@ import tempfile
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import sweep  # noqa: E402
+from robofmu_scripts import REPO_ROOT, ROBOFMU
+from robofmu_scripts.study import Study, read_results, run_study
 
 STUDY = """
 system = "{system}"
@@ -48,13 +48,13 @@ def main(argv=None):
     parser.add_argument("--runs", type=int, default=400, help="runs per throughput measurement [default: 400]")
     parser.add_argument("--stop", type=float, default=2.0, help="simulated time per run (s) [default: 2]")
     parser.add_argument("--chunk", type=int, default=20, help="runs per Dask task [default: 20]")
-    parser.add_argument("--robofmu", type=Path, default=sweep.default_binary())
+    parser.add_argument("--robofmu", type=Path, default=ROBOFMU)
     args = parser.parse_args(argv)
     from dask.distributed import Client, LocalCluster
 
     with tempfile.TemporaryDirectory() as work:
         work = Path(work)
-        export = subprocess.run([str(args.robofmu), "export", "--robot", str(sweep.REPO_ROOT / "robots/cicese_2dof.urdf"),
+        export = subprocess.run([str(args.robofmu), "export", "--robot", str(REPO_ROOT / "robots/cicese_2dof.urdf"),
                                  "--task", "planar-xz", "--out", str(work / "fmus"), "--name", "planar"],
                                 capture_output=True, text=True)
         if export.returncode != 0:
@@ -69,12 +69,12 @@ def main(argv=None):
         for workers in (1, 2):
             study_file = work / f"study{workers}.toml"
             study_file.write_text(STUDY.format(system=system, stop=args.stop, runs=args.runs, seed=workers))
-            study = sweep.Study(study_file, args.robofmu, work)
+            study = Study(study_file, args.robofmu, work)
             cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0")
             with Client(cluster) as client:
                 client.run(nothing)  # workers up before the clock starts
                 started = time.perf_counter()
-                sweep.run_study(study, work / f"out{workers}", client, args.robofmu, args.chunk, progress=False)
+                run_study(study, work / f"out{workers}", client, args.robofmu, args.chunk, progress=False)
                 elapsed = time.perf_counter() - started
                 if workers == 1:
                     trips = []
@@ -84,7 +84,7 @@ def main(argv=None):
                         trips.append(time.perf_counter() - t)
                     task_overhead = statistics.median(trips)
             cluster.close()
-            results = sweep.read_results(work / f"out{workers}")
+            results = read_results(work / f"out{workers}")
             rows[workers] = (args.runs / elapsed, statistics.median(results["run_seconds"]))
             if workers == 1:
                 chunk_rows = results.head(args.chunk).to_dict("records")

@@ -31,12 +31,11 @@ from pathlib import Path
 import numpy as np
 from scipy.optimize import minimize
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from certificate_reference import (  # noqa: E402
-    ALPHA, CASES, K, PERIOD, REPO_ROOT, ROBOTS_DIR, TUBE, Z0, Loop, Model, Region, trajectory_spec,
+from robofmu_scripts import ROBOFMU, ROBOTS_DIR
+from robofmu_scripts.certificate_reference import (
+    ALPHA, CASES, K, PERIOD, TUBE, Z0, Loop, Model, Region, trajectory_spec,
 )
 
-ROBOFMU = REPO_ROOT / "target" / "release" / "robofmu"
 TARGETS = (1e-3, 1e-4)
 RUN_TIME = 3 * PERIOD
 # (z0, tube) the paper's procedure is tried at, in order: the certificate's z0 first.

@@ -33,8 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-REPO_ROOT = Path(__file__).resolve().parent.parent
-DEFAULT_ROBOFMU = REPO_ROOT / "target" / "release" / "robofmu"
+from robofmu_scripts import ROBOFMU
 DEFAULT_FACTORS = [1.0, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5]
 COLUMNS = ["gamma", "factor", "ultimate", "c", "ratio", "max", "sigma", "settled", "hold_floor"]
 
@@ -64,7 +63,7 @@ def run(robofmu, system, params, settings, step, stop):
     return data, json.loads(done.stdout)
 
 
-def sweep(system, params, factors=None, step=1e-3, periods=3, stop=None, log=None, robofmu=DEFAULT_ROBOFMU):
+def sweep(system, params, factors=None, step=1e-3, periods=3, stop=None, log=None, robofmu=ROBOFMU):
     """One row (a dict with COLUMNS) per factor: gamma = factor x the design's gamma.
 
     The run lasts `periods` periods of the circle (or `stop` seconds); the ultimate |z| is the
@@ -177,7 +176,7 @@ def main(argv=None):
     parser.add_argument("--step", type=float, default=1e-3, help="communication step (s, default 1e-3)")
     parser.add_argument("--periods", type=int, default=3, help="run length in trajectory periods (default 3)")
     parser.add_argument("--stop", type=float, help="run length (s) instead of --periods")
-    parser.add_argument("--robofmu", type=Path, default=DEFAULT_ROBOFMU, help=f"the program (default {DEFAULT_ROBOFMU})")
+    parser.add_argument("--robofmu", type=Path, default=ROBOFMU, help=f"the program (default {ROBOFMU})")
     parser.add_argument("--csv", type=Path, help="write the table here")
     parser.add_argument("--plot", type=Path, help="write the log-log plot (PNG) here")
     args = parser.parse_args(argv)

@@ -4,24 +4,16 @@ import json
 import re
 import subprocess
 import zipfile
-from ctypes import byref
 from importlib.metadata import distribution
 from pathlib import Path
 
 import fmpy
 import numpy as np
 import pytest
-from fmpy.fmi2 import (
-    FMU2Slave,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-)
-from fmpy.logging import addLoggerProxy
+from fmpy.fmi2 import FMU2Slave
 
-REPO_ROOT = Path(__file__).resolve().parent.parent
-ROBOTS_DIR = REPO_ROOT / "robots"
+from robofmu_scripts import REPO_ROOT, ROBOFMU, ROBOTS_DIR
+from robofmu_scripts.fmpy_master import logger_callbacks
 # example-robot-data ships no Python module, only a cmeel prefix inside site-packages.
 ERD_ROBOTS_DIR = Path(
     distribution("example-robot-data").locate_file("cmeel.prefix/share/example-robot-data/robots")
@@ -95,7 +87,7 @@ def robofmu():
     )
     if build.returncode != 0:
         pytest.fail(f"cargo build --release failed:\n{build.stderr}", pytrace=False)
-    return REPO_ROOT / "target" / "release" / "robofmu"
+    return ROBOFMU
 
 
 @pytest.fixture(scope="session")
@@ -200,21 +192,6 @@ def extracted_fmu(tmp_path_factory):
         return Path(directories[fmu_path])
 
     return extracted
-
-
-def logger_callbacks(messages):
-    """FMI callbacks whose logger appends (status, category, message) to `messages`."""
-
-    def log(component_environment, instance_name, status, category, message):
-        messages.append((status, category.decode(errors="replace"), message.decode(errors="replace")))
-
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(log)
-    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(fmpy.calloc)
-    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(fmpy.free)
-    # The proxy formats the printf-style arguments, which ctypes cannot pass to Python.
-    addLoggerProxy(byref(callbacks))
-    return callbacks
 
 
 class FmuInstance:
@@ -335,7 +312,7 @@ def exported_driven_manipulator(exported):
 
 def loop_settings(system_kind, q0=None, qd0=None, gravity=None, kp=None, ki=None, gamma=None, xi0=None, K=None,
                   damping=None, trajectory=None, friction=None, k0=None, q_rest=None):
-    """{"COMPONENT.VARIABLE": value} that set a robofmu system's loop, for `cosim.run(settings=...)` or
+    """{"COMPONENT.VARIABLE": value} that set a robofmu system's loop, for `fmpy_master.run(settings=...)` or
     `robofmu simulate --set`: joint vectors (q0, qd0, xi0, and kp, ki, gamma, scalars for every joint),
     the task gain K (a vector, or a scalar with `trajectory` giving m), Trajectory parameters
     (`trajectory`: {"x0": [...], "shape": 1, "radius": ...}), the plant's viscous and Coulomb friction

@@ -15,17 +15,13 @@ larger ones: max |x~| <= sigma_x, max |x~| after T <= c_x, |v~| <= sigma_v, |xit
 the last period's |(x~, xit, v~)| <= c_zt, and the PUMA 560's wrist drift <= its bound.
 """
 
-import sys
 from collections import defaultdict
 
 import numpy as np
 import pinocchio as pin
 import pytest
 
-from conftest import REPO_ROOT
-
-sys.path.insert(0, str(REPO_ROOT / "scripts"))
-from certificate_reference import (  # noqa: E402
+from robofmu_scripts.certificate_reference import (
     ALPHA, CASES, FD_T, K, PERIOD, TUBE, Z0, Loop, Model, Region, bound_values, comparison_system, free_joints,
     trajectory_spec,
 )

@@ -12,17 +12,13 @@ the step, stable only for h < 2 lambda_min{M} / (kp + gamma)) blows up.
 """
 
 import subprocess
-import sys
 
 import numpy as np
 import pytest
 from fmpy.validation import validate_fmu
 
-from conftest import REPO_ROOT, ROBOTS_DIR, loop_settings
-
-sys.path.insert(0, str(REPO_ROOT / "scripts"))
-import cosim  # noqa: E402
-import reference_closed_loop as reference  # noqa: E402
+from conftest import ROBOTS_DIR, loop_settings
+from robofmu_scripts import fmpy_master, reference
 
 ROBOTS = {"cicese_2dof": "planar-xz", "puma560": "position", "ur5": "pose"}
 Q0 = {
@@ -78,6 +74,17 @@ def drive_gains(kp, ki, gamma):
     return kp + gamma, ki + ki / kp * gamma
 
 
+def exported_robot(exported, robot):
+    """The reference of the robot's exported plant: its URDF, gravity and drive trains."""
+    return reference.system_robot(exported(robot, ROBOTS[robot]).systems["DrivenSystem"])
+
+
+def z_norm(result):
+    """|z| = |(x~, xi, v~)| of a run of the fmpy master."""
+    parts = [result.role(role) for role in ("task_error", "drive_integral", "velocity_error")]
+    return np.linalg.norm(np.hstack(parts), axis=1)
+
+
 @pytest.mark.parametrize("robot", list(ROBOTS))
 def test_fmpy_and_robofmu_validate_find_no_problem(exported_driven_manipulator, robofmu, robot):
     path = exported_driven_manipulator(robot, ROBOTS[robot])
@@ -97,10 +104,10 @@ def test_fmpy_and_robofmu_validate_find_no_problem(exported_driven_manipulator, 
     ],
 )
 def test_matches_the_stiff_reference_with_second_order_error(
-    exported_driven_manipulator, extracted_fmu, open_fmu, robot, kp, ki, gamma, step, steps, max_steps
+    exported, exported_driven_manipulator, extracted_fmu, open_fmu, robot, kp, ki, gamma, step, steps, max_steps
 ):
     unzip_dir = extracted_fmu(exported_driven_manipulator(robot, ROBOTS[robot]))
-    robot_model = reference.RobotReference(ROBOTS_DIR / f"{robot}.urdf", ROBOTS[robot])
+    robot_model = exported_robot(exported, robot)
     n, q0 = robot_model.dof, np.array(Q0[robot])
     vd = held_velocity(n, step, steps)
     expected = reference.DrivenPlantReference(robot_model, *drive_gains(kp, ki, gamma)).simulate(
@@ -118,11 +125,12 @@ def test_matches_the_stiff_reference_with_second_order_error(
 
 
 @pytest.mark.parametrize("robot, steps", [("cicese_2dof", 100), ("puma560", 50)])
-def test_gamma_1e7_at_1ms_stays_stable_and_accurate(exported_driven_manipulator, extracted_fmu, open_fmu, robot, steps):
+def test_gamma_1e7_at_1ms_stays_stable_and_accurate(exported, exported_driven_manipulator, extracted_fmu, open_fmu,
+                                                    robot, steps):
     """Kp / lambda_min{M} ~ 1e8 (CICESE) and 2.5e11 (PUMA wrist) 1/s: max_step lambda ~ 1e4..1e7."""
     kp, ki, gamma, step = 20.0, 100.0, 1e7, 1e-3
     unzip_dir = extracted_fmu(exported_driven_manipulator(robot, ROBOTS[robot]))
-    robot_model = reference.RobotReference(ROBOTS_DIR / f"{robot}.urdf", ROBOTS[robot])
+    robot_model = exported_robot(exported, robot)
     n, q0 = robot_model.dof, np.array(Q0[robot])
     vd = held_velocity(n, step, steps)
     q, qd, xi = run_driven_manipulator(open_fmu, unzip_dir, q0, vd, step, kp, ki, gamma)
@@ -139,22 +147,23 @@ def test_gamma_1e7_at_1ms_stays_stable_and_accurate(exported_driven_manipulator,
 
 
 def test_separate_pair_diverges_where_the_driven_manipulator_tracks(exported):
-    """The same closed loop (CICESE circle, gamma = 1e7, h = 1 ms) in both systems (scripts/cosim.py)."""
+    """The same closed loop (CICESE circle, gamma = 1e7, h = 1 ms) in both systems (the fmpy master)."""
     systems = exported("cicese_2dof", "planar-xz").systems
     circle, _ = circle_about(Q0["cicese_2dof"], [0.0, 0.0], radius=0.05, period=2.0)
     loop = {"q0": Q0["cicese_2dof"], "qd0": 0.0, "xi0": 0.0, "kp": 20.0, "ki": 100.0, "gamma": 1e7, "K": 10.0,
             "damping": 0.0, "trajectory": circle}
-    driven = cosim.run(systems["DrivenSystem"], step=1e-3, stop=1.0, settings=loop_settings("DrivenSystem", **loop))
+    driven = fmpy_master.run(systems["DrivenSystem"], step=1e-3, stop=1.0,
+                             settings=loop_settings("DrivenSystem", **loop))
     assert driven.failure is None, driven.failure
     # The circle starts 0.05 m away; K = 10 1/s closes it while qd follows the held vd.
-    assert driven.position_error()[driven.t >= 0.7].max() < 1e-4
+    assert np.linalg.norm(driven.role("task_error"), axis=1)[driven.t >= 0.7].max() < 1e-4
     qd = np.column_stack([driven.column(f"DrivenManipulator.qd[{i}]") for i in (1, 2)])
     vd = np.column_stack([driven.column(f"Rmrc.vd[{i}]") for i in (1, 2)])
     lag = np.abs(qd[1:] - vd[:-1]).max()
     assert lag < 1e-5, f"max |qd(t_k+1) - vd(t_k)| = {lag:.3e} rad/s"
 
     # Kp h / lambda_min{M} ~ 1e5: |v~| grows by ~1e5 per step until the plant's state is not finite.
-    separate = cosim.run(systems["System"], step=1e-3, stop=1.0, settings=loop_settings("System", **loop))
+    separate = fmpy_master.run(systems["System"], step=1e-3, stop=1.0, settings=loop_settings("System", **loop))
     assert separate.failure is not None and "diverged" in str(separate.failure), separate.failure
     assert separate.failure.t < 0.1, f"the separate pair failed only at t = {separate.failure.t} s"
 
@@ -181,7 +190,7 @@ def test_recorded_state_z_converges_to_the_continuous_loop(exported, continuous_
                              gamma=gains.gamma, K=gains.K, damping=0.0, trajectory=circle)
     errors = []
     for step in (1e-3, 5e-4):
-        result = cosim.run(system, step=step, stop=2.0, master=master, settings=settings)
+        result = fmpy_master.run(system, step=step, stop=2.0, master=master, settings=settings)
         assert result.failure is None, result.failure
         every = int(round(0.01 / step))
         np.testing.assert_allclose(result.t[::every], expected.t, atol=1e-12)
@@ -189,7 +198,7 @@ def test_recorded_state_z_converges_to_the_continuous_loop(exported, continuous_
             [
                 np.abs(result.role("task_error")[::every] - expected.x_err).max(),
                 np.abs(result.role("drive_integral")[::every] - expected.xi).max(),
-                np.abs(result.z_norm()[::every] - expected.z_norm).max(),
+                np.abs(z_norm(result)[::every] - expected.z_norm).max(),
             ]
         )
     ratios = np.array(errors[0]) / np.array(errors[1])
@@ -209,11 +218,11 @@ FIXED_STEP_ERRORS = {
 }
 
 
-def ur5_against_radau(exported_driven_manipulator, extracted_fmu, open_fmu, gamma, tolerance=None):
+def ur5_against_radau(exported, extracted_fmu, open_fmu, gamma, tolerance=None):
     """Max |error| of q, qd and xi over 50 steps of 1 ms of a held sinusoidal vd from rest."""
     kp, ki, step, steps = 20.0, 100.0, 1e-3, 50
-    unzip_dir = extracted_fmu(exported_driven_manipulator("ur5", "pose"))
-    robot_model = reference.RobotReference(ROBOTS_DIR / "ur5.urdf", "pose")
+    unzip_dir = extracted_fmu(exported("ur5", "pose").fmus["DrivenManipulator"])
+    robot_model = exported_robot(exported, "ur5")
     n, q0 = robot_model.dof, np.array(UR5_Q0)
     vd = held_velocity(n, step, steps)
     actual = run_driven_manipulator(open_fmu, unzip_dir, q0, vd, step, kp, ki, gamma, tolerance=tolerance)
@@ -224,20 +233,18 @@ def ur5_against_radau(exported_driven_manipulator, extracted_fmu, open_fmu, gamm
 
 
 @pytest.mark.parametrize("gamma", list(FIXED_STEP_ERRORS))
-def test_error_controlled_steps_keep_the_accuracy_against_radau(
-    exported_driven_manipulator, extracted_fmu, open_fmu, gamma
-):
-    errors = ur5_against_radau(exported_driven_manipulator, extracted_fmu, open_fmu, gamma)
+def test_error_controlled_steps_keep_the_accuracy_against_radau(exported, extracted_fmu, open_fmu, gamma):
+    errors = ur5_against_radau(exported, extracted_fmu, open_fmu, gamma)
     # 2 % above the old figures is the same accuracy (the reference itself is good to ~1e-10 rad).
     worse = {name: (error, FIXED_STEP_ERRORS[gamma][name]) for name, error in errors.items()
              if error > 1.02 * FIXED_STEP_ERRORS[gamma][name]}
     assert not worse, f"gamma {gamma:g}: (error, fixed-step error) {worse}"
 
 
-def test_a_tighter_tolerance_gives_a_smaller_error(exported_driven_manipulator, extracted_fmu, open_fmu):
+def test_a_tighter_tolerance_gives_a_smaller_error(exported, extracted_fmu, open_fmu):
     """At gamma = 1e4 the drive's response to each jump of vd is resolved, within the tolerance."""
     coarse, fine = (
-        ur5_against_radau(exported_driven_manipulator, extracted_fmu, open_fmu, 1e4, tolerance)
+        ur5_against_radau(exported, extracted_fmu, open_fmu, 1e4, tolerance)
         for tolerance in (1e-3, 1e-5)
     )
     for name in coarse:

@@ -11,6 +11,7 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 from scipy.integrate import solve_ivp
 
+from robofmu_scripts import reference
 from test_inspect_pinocchio import SHIPPED_ROBOTS, PinocchioOracle
 
 SEED = 20250611
@@ -56,13 +57,15 @@ def relative_error(actual, expected):
 
 
 @pytest.fixture(scope="module")
-def oracles():
+def oracles(exported):
+    """`oracles(robot)` -> PinocchioOracle with the drive trains of the robot's exported plant."""
     cache = {}
 
     def oracle(robot):
         if robot not in cache:
             case = SHIPPED_ROBOTS[robot]
-            cache[robot] = PinocchioOracle(case.urdf, case.tip)
+            drives = reference.system_drive_trains(exported(robot, ROBOT_TASKS[robot]).systems["System"])
+            cache[robot] = PinocchioOracle(case.urdf, case.tip, drives)
         return cache[robot]
 
     return oracle
@@ -546,7 +549,7 @@ def trajectory_setup(task, shape, rng):
     x0 = rng.uniform(-0.5, 0.5, m)
     if shape == "circle":
         # t_start off the 1 ms grid: the jump of xd_dot falls between two samples; no ramp (tested
-        # against reference_closed_loop's formulas in tests/test_cosim.py).
+        # against the reference's formulas in test_trajectory_follows_the_reference_formulas).
         radius, period, t_start = 0.1, 0.8, 0.2505
         axis1, axis2 = (1, 3) if m > 2 else (1, 2)
         start_values = vector_start_values("x0", x0) | {
@@ -615,6 +618,39 @@ def test_trajectory_matches_closed_form_and_is_self_consistent(case, unzipped):
         assert error.max() <= tolerance, (
             f"{name} differs from the central difference by {error.max():.3e} > {tolerance:.1e}"
         )
+
+
+
+@pytest.mark.parametrize(
+    "shape, extra",
+    [
+        ("constant", {}),
+        ("circle", {"radius": 0.07, "period": 1.5, "circle_axis1": 2, "circle_axis2": 1, "ramp": 0.0}),
+        ("circle", {"radius": 0.05, "period": 1.0, "ramp": 0.6}),
+        ("quintic", {"x1[1]": -0.4, "x1[2]": -0.6, "duration": 0.8}),
+    ],
+)
+def test_trajectory_follows_the_reference_formulas(open_fmu, unzipped, shape, extra):
+    """xd, xd_dot, xd_ddot before, during and after the motion, against robofmu_scripts.reference's
+    Trajectory (a circle with and without its ramp, a quintic)."""
+    x0, t_start = np.array([-0.5, -0.45]), 0.3
+    unit = open_fmu(unzipped("cicese_2dof", "planar-xz", "Trajectory"))
+    values = {"shape": reference.SHAPES[shape], "x0[1]": x0[0], "x0[2]": x0[1], "t_start": t_start} | extra
+    unit.initialize(values)
+    start = {name: unit.start_value(name) for name in ("radius", "period", "circle_axis1", "circle_axis2", "ramp",
+                                                        "duration")} | {k: v for k, v in extra.items() if "[" not in k}
+    x1 = np.array([extra.get("x1[1]", unit.start_value("x1[1]")), extra.get("x1[2]", unit.start_value("x1[2]"))])
+    expected = reference.Trajectory(
+        shape=shape, x0=x0, x1=x1, radius=start["radius"], period=start["period"],
+        circle_axes=(start["circle_axis1"], start["circle_axis2"]), t_start=t_start, duration=start["duration"],
+        ramp=start["ramp"],
+    )
+    step = 0.01
+    for k in range(200):
+        t = k * step
+        actual = unit.get([f"{name}[{j}]" for name in ("xd", "xd_dot", "xd_ddot") for j in (1, 2)]).reshape(3, 2)
+        np.testing.assert_allclose(actual, np.array(expected(t)), rtol=1e-12, atol=1e-12, err_msg=f"t = {t}")
+        unit.step(step)
 
 
 # --- instances and FMU states ---------------------------------------------------------

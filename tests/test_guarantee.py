@@ -17,16 +17,14 @@ then runs from there.
 """
 
 import json
+import subprocess
 import sys
 
 import numpy as np
 import pytest
 
 from conftest import REPO_ROOT, ROBOTS_DIR, simulate
-
-sys.path.insert(0, str(REPO_ROOT / "scripts"))
-import gamma_sweep  # noqa: E402
-import reference_closed_loop as reference  # noqa: E402
+from robofmu_scripts import reference
 
 CICESE_CIRCLE = "shape=circle;x0=-0.56,-0.28;radius=0.05;period=4;axes=1,2"
 DESIGNS = {
@@ -54,7 +52,7 @@ DESIGNS = {
     },
 }
 STEP = 1e-3
-# The keys the tests and cosim.py rely on; where tune's name differs from the planned one, both.
+# The keys the tests rely on; where tune's name differs from the planned one, both.
 EXPECTED_KEYS = [
     "kM", "kC", "kg", "lambda_min_M", "lambda_max_M", "kJ", "kJp", "kdJp", "qd_max", "xd_norm", "xd_dot_norm",
     "xd_ddot_norm", "alpha", "ki_max", "kp", "ki", "gamma", ("K", "lambda_K"), "s0", "s1", "s2", "lambda1",
@@ -135,14 +133,14 @@ def closed_loops(robofmu, designs, exported, tmp_path_factory):
         if name not in runs:
             case = DESIGNS[name]
             _, params = designs(name)
-            robot = reference.RobotReference(ROBOTS_DIR / f"{case['robot']}.urdf", case["task"])
+            system = exported(case["robot"], case["task"]).systems["DrivenSystem"]
+            robot = reference.system_robot(system)
             q0, qd0 = start_on_the_initial_error(robot, params)
             settings = []
             for i in range(robot.dof):
                 settings += ["--set", f"DrivenManipulator.q0[{i + 1}]={float(q0[i])!r}"]
                 settings += ["--set", f"DrivenManipulator.qd0[{i + 1}]={float(qd0[i])!r}"]
                 settings += ["--set", f"DrivenManipulator.xi0[{i + 1}]=0"]
-            system = exported(case["robot"], case["task"]).systems["DrivenSystem"]
             csv = tmp_path_factory.mktemp(name) / "loop.csv"
             summary, _ = simulate(robofmu, system, "--params", params, "--step", STEP, "--stop", case["stop"],
                                   "--csv", csv, *settings)
@@ -249,11 +247,12 @@ def test_closed_loop_stays_within_sigma_and_c(closed_loops, designs, name):
 
 
 @pytest.mark.parametrize("name", ["cicese_search", "puma_search"])
-def test_model_bounds_hold_on_the_visited_configurations(closed_loops, designs, name):
-    """Pinocchio's M, g and task Jacobian along the co-simulated loop stay within tune's bounds."""
+def test_model_bounds_hold_on_the_visited_configurations(closed_loops, designs, exported, name):
+    """Pinocchio's M (with the exported plant's drive trains), g and task Jacobian along the
+    co-simulated loop stay within tune's bounds."""
     case = DESIGNS[name]
     design, _ = designs(name)
-    robot = reference.RobotReference(ROBOTS_DIR / f"{case['robot']}.urdf", case["task"])
+    robot = reference.system_robot(exported(case["robot"], case["task"]).systems["DrivenSystem"])
     result = closed_loops(name)
     worst = {"lambda_min_M": np.inf, "lambda_max_M": 0.0, "kJ": 0.0, "kJp": 0.0, "kg": 0.0}
     for q in result.q[::20]:
@@ -288,29 +287,23 @@ def test_gamma_sweep_prints_the_table_and_stays_below_c_at_the_guaranteed_gamma(
     design, params = designs("cicese_search")
     system = exported(case["robot"], case["task"]).systems["DrivenSystem"]
     table_path, plot_path = tmp_path / "sweep.csv", tmp_path / "sweep.png"
-    rows = gamma_sweep.sweep(system, params, factors=[1.0, 1e-2, 1e-4], step=STEP, periods=1, robofmu=robofmu)
-    assert [row["factor"] for row in rows] == [1.0, 1e-2, 1e-4]
-    for row in rows:
-        assert set(row) >= {"gamma", "factor", "ultimate", "c", "ratio", "max", "sigma"}
-        assert row["gamma"] == pytest.approx(row["factor"] * design["gamma"], rel=1e-12)
-        assert row["ratio"] == pytest.approx(row["ultimate"] / design["c"], rel=1e-12)
-        assert np.isfinite(row["ultimate"])
-    assert rows[0]["ultimate"] < design["c"], rows[0]
-
-    arguments = [str(system), "--params", str(params), "--factors", "1,1e-2,1e-4", "--robofmu", str(robofmu)]
-    arguments += ["--periods", "1", "--csv", str(table_path), "--plot", str(plot_path)]
-    assert gamma_sweep.main(arguments) == 0
-    table = np.genfromtxt(table_path, delimiter=",", names=True)
-    assert table.shape == (3,)
-    assert set(table.dtype.names) >= {"gamma", "factor", "ultimate", "c", "ratio"}
-    np.testing.assert_allclose(table["ultimate"], [row["ultimate"] for row in rows], rtol=1e-12)
+    done = subprocess.run([sys.executable, REPO_ROOT / "scripts" / "gamma_sweep.py", system, "--params", params,
+                           "--factors", "1,1e-2,1e-4", "--step", repr(STEP), "--periods", "1", "--robofmu", robofmu,
+                           "--csv", table_path, "--plot", plot_path], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert "ultimate |z|" in done.stdout and len(done.stdout.splitlines()) >= 4, done.stdout
+    rows = np.genfromtxt(table_path, delimiter=",", names=True)
+    assert set(rows.dtype.names) >= {"gamma", "factor", "ultimate", "c", "ratio", "max", "sigma"}
+    np.testing.assert_array_equal(rows["factor"], [1.0, 1e-2, 1e-4])
+    np.testing.assert_allclose(rows["gamma"], rows["factor"] * design["gamma"], rtol=1e-12)
+    np.testing.assert_allclose(rows["ratio"], rows["ultimate"] / design["c"], rtol=1e-12)
+    assert np.all(np.isfinite(rows["ultimate"]))
+    assert rows["ultimate"][0] < design["c"], rows[0]
     assert plot_path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 def test_export_takes_the_design_and_refuses_one_for_another_robot(robofmu, designs, tmp_path):
     """`robofmu export --params`: every unit starts from the design; another robot's design is refused."""
-    import subprocess
-
     _, params = designs("cicese_search")
     design = json.loads(params.read_text())
     out = tmp_path / "designed"

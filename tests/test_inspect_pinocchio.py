@@ -2,11 +2,12 @@
 
 Pinocchio's model comes from the same URDF; every movable joint off the chain is locked
 at 0 with `buildReducedModel`, which is what robofmu does when it merges off-chain links.
+A robot with a drive file beside its URDF gets the drive trains the exported plant carries
+(robofmu reads the file; tests/drive_trains.rs checks that reading), the others the URDF's
+<dynamics> as Pinocchio reads it.
 """
 
 import subprocess
-import sys
-import xml.etree.ElementTree as ElementTree
 import zlib
 from dataclasses import dataclass
 from pathlib import Path
@@ -15,10 +16,8 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from conftest import ERD_ROBOTS_DIR, REPO_ROOT, ROBOTS_DIR
-
-sys.path.insert(0, str(REPO_ROOT / "scripts"))
-from reference_closed_loop import DRIVE_FIELDS, read_drive_file  # noqa: E402
+from conftest import ERD_ROBOTS_DIR, ROBOTS_DIR
+from robofmu_scripts.reference import pinocchio_configuration, rpy_rate_map, single_leaf_link, system_drive_trains
 
 RELATIVE_TOLERANCE = 1e-9
 STATES_PER_ROBOT = 20
@@ -66,24 +65,6 @@ ROBOT_CASES = list(SHIPPED_ROBOTS.values()) + list(ERD_ROBOTS.values())
 # --- Pinocchio side -------------------------------------------------------------------
 
 
-def single_leaf_link(urdf):
-    root = ElementTree.parse(urdf).getroot()
-    # Direct children only: <transmission> and <gazebo> blocks hold <joint> elements too.
-    links = {link.get("name") for link in root.findall("link")}
-    parents = {joint.find("parent").get("link") for joint in root.findall("joint")}
-    leaves = sorted(links - parents)
-    assert len(leaves) == 1, f"{urdf.name} has leaves {leaves}: give its tip in SHIPPED_ROBOTS"
-    return leaves[0]
-
-
-def rpy_rate_map(rpy):
-    """E with omega = E(rpy) d(rpy)/dt, omega in the base frame, R = Rz(y) Ry(p) Rx(r)."""
-    _, pitch, yaw = rpy
-    cp, sp, cy, sy = np.cos(pitch), np.sin(pitch), np.cos(yaw), np.sin(yaw)
-    # Columns: Rz Ry e_x (roll axis), Rz e_y (pitch axis), e_z (yaw axis).
-    return np.array([[cy * cp, -sy, 0.0], [sy * cp, cy, 0.0], [-sp, 0.0, 1.0]])
-
-
 def rpy_rate_map_derivative(rpy, rpy_rate):
     _, pitch, yaw = rpy
     _, pitch_rate, yaw_rate = rpy_rate
@@ -94,7 +75,9 @@ def rpy_rate_map_derivative(rpy, rpy_rate):
 
 
 class PinocchioOracle:
-    def __init__(self, urdf, tip):
+    def __init__(self, urdf, tip, drives=None):
+        """`drives`: {field: per-joint values} of the drive trains (reference.DRIVE_FIELDS); None: the
+        URDF's <dynamics> friction."""
         full = pin.buildModelFromUrdf(str(urdf))
         tip_frame = full.frames[full.getFrameId(tip, pin.FrameType.BODY)]
         assert tip_frame.name == tip, f"no link {tip!r} in {urdf.name}"
@@ -107,11 +90,10 @@ class PinocchioOracle:
         self.locked_joints = [name for name in list(full.names)[1:] if name not in self.chain_joints]
         locked_ids = [full.getJointId(name) for name in self.locked_joints]
         self.model = pin.buildReducedModel(full, locked_ids, pin.neutral(full))
-        # The drive file's reflected rotor inertias: Pinocchio's armature.
-        trains = read_drive_file(urdf, self.chain_joints)
-        self.drives = None if trains is None else np.array([[d[f] for f in DRIVE_FIELDS] for d in trains])
-        if self.drives is not None:
-            self.model.armature = self.drives[:, 0].copy()
+        # The drive trains' reflected rotor inertias: Pinocchio's armature.
+        self.drives = drives
+        if drives is not None:
+            self.model.armature = np.array(drives["armature"], dtype=float)
         self.data = self.model.createData()
         self.tip_frame_id = self.model.getFrameId(tip, pin.FrameType.BODY)
         self.reduced_joints = list(self.model.names)[1:]
@@ -131,14 +113,7 @@ class PinocchioOracle:
         return np.array(ranges)
 
     def pinocchio_q(self, q):
-        q_pin = np.zeros(self.model.nq)
-        for joint in list(self.model.joints)[1:]:
-            angle = q[joint.idx_v]
-            if joint.nq == 2:
-                q_pin[joint.idx_q : joint.idx_q + 2] = np.cos(angle), np.sin(angle)
-            else:
-                q_pin[joint.idx_q] = angle
-        return q_pin
+        return pinocchio_configuration(self.model, q)
 
     def random_states(self, rng, count):
         lower, upper = self.position_ranges.T
@@ -171,7 +146,7 @@ class PinocchioOracle:
         if self.drives is None:
             viscous, coulomb, width = self.model.damping, self.model.friction, 0.01
         else:
-            _, viscous, coulomb, width = self.drives.T
+            viscous, coulomb, width = (np.asarray(self.drives[f]) for f in ("viscous", "coulomb", "coulomb_width"))
         return viscous * qd + coulomb * np.tanh(qd / width)
 
     def kinematics(self, q, qd):
@@ -263,17 +238,21 @@ def robot_seed(name):
     return np.random.default_rng([SEED, zlib.crc32(name.encode())])
 
 
-def load_oracle(case, tip):
-    if not case.urdf.is_file():
-        pytest.fail(f"{case.urdf} is missing", pytrace=False)
-    return PinocchioOracle(case.urdf, tip)
+def drive_trains(case, exported):
+    """The drive trains of a robot with a drive file beside its URDF, as its exported plant carries
+    them; None for the others."""
+    if not case.urdf.with_name(f"{case.urdf.stem}.drives.toml").is_file():
+        return None
+    return system_drive_trains(exported(case.name, "pose").systems["System"])
 
 
 @pytest.fixture(scope="module", params=ROBOT_CASES, ids=lambda case: case.name)
-def robot(request):
+def robot(request, exported):
     case = request.param
+    if not case.urdf.is_file():
+        pytest.fail(f"{case.urdf} is missing", pytrace=False)
     tip = case.tip or single_leaf_link(case.urdf)
-    return case, tip, load_oracle(case, tip)
+    return case, tip, PinocchioOracle(case.urdf, tip, drive_trains(case, exported))
 
 
 @pytest.fixture(scope="module")
@@ -340,12 +319,13 @@ def test_chain_joints(robot, robot_runs):
 
 
 def test_drive_trains_are_in_the_model(robot, robot_runs):
-    """The shipped PUMA 560 and UR5 have drive files; the PUMA's armature is not zero."""
+    """The shipped PUMA 560 and UR5 have drive files, whose armature inspect and export agree on;
+    the PUMA's is not zero."""
     case, _, oracle = robot
     output = robot_runs[0]["pose"]
     if case.name in ("puma560", "ur5"):
         assert oracle.drives is not None
-    expected = np.zeros(oracle.dof) if oracle.drives is None else oracle.drives[:, 0]
+    expected = np.zeros(oracle.dof) if oracle.drives is None else oracle.drives["armature"]
     assert np.abs(np.array(output["armature"]) - expected).max() <= 1e-15
     if case.name == "puma560":
         assert min(output["armature"]) > 0.17
@@ -388,7 +368,7 @@ def test_task(robot, robot_runs, task):
     ids=lambda value: value if isinstance(value, str) else value.name,
 )
 def test_planar_task(case, task, inspect):
-    oracle = load_oracle(case, case.tip)
+    oracle = PinocchioOracle(case.urdf, case.tip)
     runs = [
         {task: inspect(case.urdf, q, qd=qd, tip=case.tip, task=task), f"oracle_{task}": oracle.task(task, q, qd)}
         for q, qd, _, _ in oracle.random_states(robot_seed(case.name), STATES_PER_ROBOT)

@@ -4,7 +4,8 @@ Its loop is checked elsewhere (bit for bit against the fmpy master and in every 
 tests/test_systems.py; with third-party FMUs in tests/test_third_party.py). Here: the summary
 (tracking result, steps per second, allocations), the CSV and the plot, a run that fails
 (component, call, time and the FMU's last log lines, a non-zero exit code, and what was computed
-up to then still written), and every kind of bad input named.
+up to then still written), every kind of bad input named, designs applied or refused, and a
+guarantee a --set of the gains or the model sets aside.
 """
 
 import json
@@ -15,6 +16,7 @@ import pytest
 from matplotlib import image
 
 from conftest import REPO_ROOT, rewritten, simulate
+from robofmu_scripts import fmpy_master
 
 
 @pytest.fixture(scope="module")
@@ -149,6 +151,39 @@ def test_a_design_is_applied_and_one_for_another_robot_refused(robofmu, puma, ex
     assert summary["tracking"]["guarantee"]["sigma_holds"] is True
 
 
+@pytest.fixture(scope="module")
+def cicese_design(tune):
+    """The planar arm's design of the gain search (tests/test_guarantee.py's cicese_search): its file."""
+    _, path = tune("cicese_2dof", "planar-xz", "shape=circle;x0=-0.56,-0.28;radius=0.05;period=4;axes=1,2", 0.05,
+                   0.005, [0.3, 1.6], ("--search",))
+    return path
+
+
+@pytest.mark.parametrize("field, value", [("tip", "link2"), ("task", "planar-xy"), ("urdf_sha256", "0" * 64),
+                                          ("drives_sha256", "0" * 64)])
+def test_a_design_for_another_tip_task_urdf_or_drive_trains_is_refused(robofmu, exported, cicese_design, tmp_path,
+                                                                         field, value):
+    design = tmp_path / "design.json"
+    design.write_text(json.dumps(json.loads(cicese_design.read_text()) | {field: value}))
+    result = run(robofmu, exported("cicese_2dof", "planar-xz").systems["DrivenSystem"], "--params", design)
+    assert result.returncode == 1
+    assert "the design was made for " in result.stderr and f"'{value}', but component" in result.stderr, result.stderr
+
+
+@pytest.mark.parametrize("setting, set_aside", [
+    ("Rmrc.K[2]=1", True), ("DrivenManipulator.kp[1]=5", True), ("DrivenManipulator.payload_mass=2", True),
+    ("Trajectory.radius=0.04", True),
+    ("DrivenManipulator.q0[1]=0.31", False), ("DrivenManipulator.xi0[2]=0", False),
+    ("DrivenManipulator.max_step=1e-4", False),
+])
+def test_a_setting_of_the_gains_or_the_model_sets_the_guarantee_aside_and_one_of_the_start_state_does_not(
+        robofmu, exported, cicese_design, setting, set_aside):
+    system = exported("cicese_2dof", "planar-xz").systems["DrivenSystem"]
+    summary, _ = simulate(robofmu, system, "--params", cicese_design, "--stop", 0.05, "--set", setting)
+    assert summary["guarantee_set_aside"] is set_aside
+    assert (summary["tracking"]["guarantee"] is None) is set_aside
+
+
 def test_help_explains_the_options(robofmu):
     result = subprocess.run([str(robofmu), "simulate", "--help"], capture_output=True, text=True)
     assert result.returncode == 0
@@ -181,11 +216,6 @@ def with_algebraic_loop(system, target):
 
 
 def test_an_algebraic_loop_is_named_and_broken_the_same_way_by_both_masters(robofmu, exported, tmp_path):
-    import sys
-
-    sys.path.insert(0, str(REPO_ROOT / "scripts"))
-    import cosim
-
     system = with_algebraic_loop(exported("cicese_2dof", "planar-xz").systems["System"], tmp_path / "loop.ssp")
     csv = tmp_path / "loop.csv"
     # The miswired loop runs away (the arm leaves its limits within 0.1 s, and the plant's
@@ -196,8 +226,8 @@ def test_an_algebraic_loop_is_named_and_broken_the_same_way_by_both_masters(robo
     assert summary["algebraic_loops"] == [expected]
     assert f"robofmu: warning: {expected}" in process.stderr
     assert summary["order"] == ["Trajectory", "PiDrive", "Rmrc", "Manipulator"]
-    python = cosim.run(system, stop=0.3)
-    assert python.broken_loops == [expected]
+    python = fmpy_master.run(system, stop=0.3)
+    assert python.delayed == [("Rmrc", "PiDrive")]
     native = np.genfromtxt(csv, delimiter=",", names=True, deletechars="")
-    for k, name in enumerate(python.columns):
-        np.testing.assert_array_equal(native[name], python.data[:, k], err_msg=name)
+    for name in python.columns:
+        np.testing.assert_array_equal(native[name], python.column(name), err_msg=name)

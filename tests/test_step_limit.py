@@ -9,23 +9,18 @@ The integral term shifts the limit slightly: with xi(k+1) = xi(k) + h v~(k) and 
 the exact boundary of the linearised loop moves by about +-h* alpha / 2 (0.25 % here); the
 tests compute it from the same matrices and compare the bisection with both.
 
-The arm holds q0 in the exported System (scripts/cosim.py, the fmpy master): a constant
+The arm holds q0 in the exported System (robofmu_scripts.fmpy_master, the fmpy master): a constant
 trajectory at x(q0), K = 1e-6 1/s (Rmrc refuses K = 0) and no null-space term, so vd ~ 0.
 lambda_min{M} (with the drive trains' armature) comes from `robofmu inspect` at q0. The
 formula is for the drive loop alone: the plant's friction is switched off (within the
 Coulomb smoothing width it is a stiff damper, which moves the limit).
 """
 
-import sys
-
 import numpy as np
 import pytest
 
-from conftest import REPO_ROOT, ROBOTS_DIR, loop_settings
-
-sys.path.insert(0, str(REPO_ROOT / "scripts"))
-import cosim  # noqa: E402
-import reference_closed_loop as reference  # noqa: E402
+from conftest import ROBOTS_DIR, loop_settings
+from robofmu_scripts import fmpy_master, reference
 
 ZERO_GRAVITY = [0.0, 0.0, 0.0]
 CASES = {
@@ -108,7 +103,7 @@ def hold(system, robot, step, master, gravity, qd0):
         "System", q0=case["q0"], qd0=np.full(len(case["q0"]), qd0), gravity=gravity, xi0=0.0, K=1e-6, damping=0.0,
         trajectory={"shape": 0, "x0": x0}, friction=0.0, k0=0.0, **case["gains"],
     )
-    result = cosim.run(system, step=step, stop=STEPS * step, master=master, settings=settings)
+    result = fmpy_master.run(system, step=step, stop=STEPS * step, master=master, settings=settings)
     if result.failure is not None:
         assert "diverged" in str(result.failure), result.failure
         return None

@@ -1,4 +1,4 @@
-"""scripts/sweep.py: studies on Dask that lose nothing.
+"""scripts/sweep.py (robofmu_scripts.study): studies on Dask that lose nothing.
 
 A worker killed in the middle of a study, and the study process itself killed, still end with
 every run's row exactly once; a finished study computes nothing new; a diverged run is a row with
@@ -12,13 +12,11 @@ import subprocess
 import sys
 import threading
 import time
-from pathlib import Path
 
 import pytest
 
-REPO_ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(REPO_ROOT / "scripts"))
-import sweep  # noqa: E402
+from conftest import REPO_ROOT
+from robofmu_scripts.study import Study, StudyError, done_keys, plot, read_results, run_study
 
 distributed = pytest.importorskip("dask.distributed")
 
@@ -58,7 +56,7 @@ def write_study(tmp_path, text, name="study.toml", **fields):
 
 def all_rows(out):
     """Every row of the results folder, keys counted."""
-    results = sweep.read_results(out)
+    results = read_results(out)
     return results, results["key"].value_counts()
 
 
@@ -71,7 +69,7 @@ def client():
 
 
 def test_a_killed_worker_loses_no_run_and_a_finished_study_computes_nothing(robofmu, system, client, tmp_path):
-    study = sweep.Study(write_study(tmp_path, RANDOM_STUDY, system=system, samples=60), robofmu, tmp_path)
+    study = Study(write_study(tmp_path, RANDOM_STUDY, system=system, samples=60), robofmu, tmp_path)
     out = tmp_path / "results"
     killed = []
 
@@ -85,7 +83,7 @@ def test_a_killed_worker_loses_no_run_and_a_finished_study_computes_nothing(robo
 
     killer = threading.Thread(target=kill_a_worker_once_parts_are_there, daemon=True)
     killer.start()
-    computed, total = sweep.run_study(study, out, client, robofmu, chunk=2, progress=False)
+    computed, total = run_study(study, out, client, robofmu, chunk=2, progress=False)
     killer.join(timeout=60)
     assert killed, "the study finished before a worker could be killed"
     assert (computed, total) == (60, 60)
@@ -94,8 +92,8 @@ def test_a_killed_worker_loses_no_run_and_a_finished_study_computes_nothing(robo
     assert set(counts.index) == expected and counts.max() == 1, "a run lost or written twice"
     assert not results["diverged"].any(), results[results["diverged"]]["reason"].tolist()
 
-    assert sweep.run_study(study, out, client, robofmu, chunk=2, progress=False) == (0, 60)
-    assert len(sweep.read_results(out)) == 60
+    assert run_study(study, out, client, robofmu, chunk=2, progress=False) == (0, 60)
+    assert len(read_results(out)) == 60
 
 
 def test_a_killed_study_resumes_where_it_stopped(robofmu, system, tmp_path):
@@ -109,7 +107,7 @@ def test_a_killed_study_resumes_where_it_stopped(robofmu, system, tmp_path):
         time.sleep(0.05)
     os.killpg(first.pid, signal.SIGKILL)  # the study and its cluster, as a lost session would
     first.wait()
-    before = len(sweep.done_keys(out))
+    before = len(done_keys(out))
     assert 0 < before < 40, f"{before} of 40 runs were in before the kill"
 
     second = subprocess.run(command, capture_output=True, text=True, timeout=300)
@@ -120,10 +118,10 @@ def test_a_killed_study_resumes_where_it_stopped(robofmu, system, tmp_path):
 
 
 def test_a_diverged_run_is_a_row_with_its_reason_and_the_pictures_are_written(robofmu, system, client, tmp_path):
-    study = sweep.Study(write_study(tmp_path, GRID_STUDY, system=system), robofmu, tmp_path)
+    study = Study(write_study(tmp_path, GRID_STUDY, system=system), robofmu, tmp_path)
     out = tmp_path / "results"
-    assert sweep.run_study(study, out, client, robofmu, progress=False) == (12, 12)
-    results = sweep.read_results(out)
+    assert run_study(study, out, client, robofmu, progress=False) == (12, 12)
+    results = read_results(out)
     diverged = results[results["diverged"]]
     assert set(diverged["param:PiDrive.gamma[*]"]) == {1000.0} and len(diverged) == 4, results
     for reason in diverged["reason"]:
@@ -136,7 +134,7 @@ def test_a_diverged_run_is_a_row_with_its_reason_and_the_pictures_are_written(ro
         errors = runs.sort_values("param:Rmrc.K[*]")["ultimate_position_error"].to_numpy()
         assert (errors[1:] < errors[:-1]).all(), errors
 
-    written = sweep.plot(results, study, tmp_path / "plots")
+    written = plot(results, study, tmp_path / "plots")
     assert [p.name for p in written] == ["gain_map.png"]
     assert written[0].stat().st_size > 10_000
 
@@ -152,6 +150,6 @@ def test_a_diverged_run_is_a_row_with_its_reason_and_the_pictures_are_written(ro
     ('system = "{system}"\ncertificate = ["--K", "5"]\n[grid]\n"Rmrc.K[*]" = [1.0]\n', "a grid over one gamma"),
 ])
 def test_a_study_that_cannot_run_says_what_is_wrong(robofmu, system, tmp_path, text, message):
-    with pytest.raises(sweep.StudyError, match=None) as error:
-        sweep.Study(write_study(tmp_path, text, system=system), robofmu, tmp_path)
+    with pytest.raises(StudyError, match=None) as error:
+        Study(write_study(tmp_path, text, system=system), robofmu, tmp_path)
     assert message in str(error.value), str(error.value)

@@ -7,11 +7,10 @@ DrivenManipulator) run with their default start values in `robofmu simulate`, in
 `simulate_ssp` (parameters through `parameter_set`, since it ignores ParameterBindings), and the
 tip follows the default circle once its radius has grown. The units agree on the start state
 (q0 inside the limits, Rmrc's q = q0, the trajectory's x0 = x(q0)), the SSD validates against
-the SSP 1.0 schemas fmpy ships, and robofmu simulate gives exactly what the Python fmpy master
-(scripts/cosim.py) gives on the same system.
+the SSP 1.0 schemas fmpy ships, and robofmu simulate gives exactly what the independent fmpy master
+(robofmu_scripts.fmpy_master) gives on the same system.
 """
 
-import sys
 import xml.etree.ElementTree as ElementTree
 import zipfile
 
@@ -23,11 +22,8 @@ from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 from libcosimpy.CosimObserver import CosimObserver
 
-from conftest import ERD_ARMS, REPO_ROOT, simulate
-
-sys.path.insert(0, str(REPO_ROOT / "scripts"))
-import cosim  # noqa: E402
-import reference_closed_loop as reference  # noqa: E402
+from conftest import ERD_ARMS, simulate
+from robofmu_scripts import fmpy_master, reference
 
 ROBOTS = {"cicese_2dof": "planar-xz", "puma560": "pose", "ur5": "pose"} | {arm: "pose" for arm in ERD_ARMS}
 # These URDFs carry Gazebo's joint damping and friction (xArm7: 2-10 N m s/rad and 1 N m on wrist
@@ -173,11 +169,11 @@ def test_simulate_and_the_fmpy_master_give_the_same_loop(robofmu, exported, kind
     csv = tmp_path / "native.csv"
     simulate(robofmu, system, "--stop", 3, "--master", master, "--csv", csv)
     native = np.genfromtxt(csv, delimiter=",", names=True, deletechars="")
-    python = cosim.run(system, stop=3, master=master)
+    python = fmpy_master.run(system, stop=3, master=master)
     assert python.failure is None
-    assert list(native.dtype.names) == python.columns
-    for k, name in enumerate(python.columns):
-        np.testing.assert_array_equal(native[name], python.data[:, k], err_msg=name)
+    assert sorted(native.dtype.names) == sorted(python.columns)
+    for name in python.columns:
+        np.testing.assert_array_equal(native[name], python.column(name), err_msg=name)
 
 
 def test_the_default_loop_is_the_continuous_loop_sampled(robofmu, exported, tmp_path):

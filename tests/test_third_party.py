@@ -1,4 +1,4 @@
-"""Third-party FMUs in robofmu's closed loop, in every master: robofmu simulate, libcosim, cosim.py.
+"""Third-party FMUs in robofmu's closed loop, in every master: robofmu simulate, libcosim, the fmpy master.
 
 robofmu's systems take their wiring from the SSD alone, so anyone's FMU can take a unit's place
 (issue "Third-party FMUs"). The stand-ins in tests/thirdparty/ are PythonFMU units with their own
@@ -26,6 +26,7 @@ PythonFMU 0.7 from corrupting such a host's heap at exit.)
 """
 
 import os
+import re
 import sys
 import sysconfig
 import zipfile
@@ -41,12 +42,9 @@ from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 from libcosimpy.CosimObserver import CosimObserver
 from lxml import etree
 
-from conftest import REPO_ROOT, ROBOTS_DIR, simulate
-
-sys.path.insert(0, str(REPO_ROOT / "scripts"))
-sys.path.insert(0, str(REPO_ROOT / "tests" / "thirdparty"))
-import cosim  # noqa: E402
-from build_fmus import build_plant, build_velocity_pi  # noqa: E402
+from conftest import ROBOTS_DIR, simulate
+from robofmu_scripts import fmpy_master
+from thirdparty.build_fmus import build_plant, build_velocity_pi
 
 SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
@@ -331,14 +329,14 @@ def libcosim_run():
 
 
 @pytest.fixture(scope="module")
-def cosim_run():
-    """`cosim_run(ssp)` -> cosim.Result up to STOP, once per system."""
+def fmpy_run():
+    """`fmpy_run(ssp)` -> fmpy_master.Result up to STOP, once per system."""
     runs = {}
 
     def run(ssp):
         if ssp not in runs:
-            runs[ssp] = cosim.run(ssp, stop=STOP)
-            assert runs[ssp].failure is None, f"cosim.py on {ssp.name}: {runs[ssp].failure}"
+            runs[ssp] = fmpy_master.run(ssp, stop=STOP)
+            assert runs[ssp].failure is None, f"the fmpy master on {ssp.name}: {runs[ssp].failure}"
         return runs[ssp]
 
     return run
@@ -362,10 +360,11 @@ def assert_agree(t, original, derived, what, moves=True):
     )
 
 
-def assert_loops_cut_out_of_plant(loops, master):
+def assert_loops_cut_out_of_plant(cuts, master):
+    """cuts: the (source, target) components of the edges delayed to break the algebraic loops."""
     # Every input counts as feedthrough for the plant: the loops through it are cut on its edges.
-    assert loops, f"{master} found no algebraic loop through the plant, whose outputs declare no dependencies"
-    wrong = [loop for loop in loops if f"one-step delay on {PLANT} -> " not in loop]
+    assert cuts, f"{master} found no algebraic loop through the plant, whose outputs declare no dependencies"
+    wrong = [cut for cut in cuts if cut[0] != PLANT]
     assert not wrong, f"{master} broke these loops elsewhere than on an edge out of {PLANT}: {wrong}"
 
 
@@ -418,7 +417,8 @@ def assert_simulate_runs_the_stand_in_like_robofmus_unit(derived, simulated, swa
 def test_simulate_runs_the_pinocchio_plant_like_the_manipulator(systems, simulated, robot):
     original, plant = assert_simulate_runs_the_stand_in_like_robofmus_unit(systems(robot), simulated, "plant")
     assert "algebraic loop" in plant.stderr and PLANT in plant.stderr, f"stderr:\n{plant.stderr}"
-    assert_loops_cut_out_of_plant(plant.summary["algebraic_loops"], "simulate")
+    cuts = [re.search(r"one-step delay on (\S+) -> (\S+)", loop).groups() for loop in plant.summary["algebraic_loops"]]
+    assert_loops_cut_out_of_plant(cuts, "simulate")
     assert original.summary["algebraic_loops"] == [], original.summary["algebraic_loops"]
 
 
@@ -446,13 +446,13 @@ def test_libcosim_runs_the_stand_in_like_robofmus_unit(systems, libcosim_run, ro
 
 @pytest.mark.parametrize("robot", ROBOTS)
 @pytest.mark.parametrize("swap", SWAPS)
-def test_cosim_py_runs_the_stand_in_like_robofmus_unit(systems, cosim_run, robot, swap):
+def test_the_fmpy_master_runs_the_stand_in_like_robofmus_unit(systems, fmpy_run, robot, swap):
     derived = systems(robot)
     ssp = getattr(derived, swap)
-    original, result = cosim_run(derived.original), cosim_run(ssp)
+    original, result = fmpy_run(derived.original), fmpy_run(ssp)
     np.testing.assert_array_equal(result.t, original.t, err_msg="the recorded times differ")
-    assert_agree(original.t, original.role("joint_position"), result.role("joint_position"), f"cosim.py {ssp.name}")
+    assert_agree(original.t, original.role("joint_position"), result.role("joint_position"), f"fmpy {ssp.name}")
     if swap == "plant":
-        assert_loops_cut_out_of_plant(result.broken_loops, "cosim.py")
+        assert_loops_cut_out_of_plant(result.delayed, "the fmpy master")
     else:
-        assert result.broken_loops == [], result.broken_loops
+        assert result.delayed == [], result.delayed

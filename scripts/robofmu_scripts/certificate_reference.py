@@ -1,22 +1,16 @@
-"""The loop of docs/certificate.md evaluated independently of robofmu, with Pinocchio (through
-reference_closed_loop.RobotReference): the shipped robots' certificate cases, every quantity of the
-doc's sections 1 and 4 at (t, q), the region of a tube by inverse kinematics, the comparison system
-(C) as the doc writes it, and the continuous closed loop from the certificate's extreme start
-(solve_ivp Radau with the fast loop's Jacobian). Used by tests/test_certificate.py and
-scripts/certificate_table.py.
+"""Independent oracle: the loop of docs/certificate.md with Pinocchio's dynamics (through
+robofmu_scripts.reference's RobotReference); it does not call robofmu's math. The shipped robots'
+certificate cases, every quantity of the doc's sections 1 and 4 at (t, q), the region of a tube
+by inverse kinematics, the comparison system (C) as the doc writes it, and the continuous closed
+loop from the certificate's extreme start (solve_ivp Radau with the fast loop's Jacobian). Used by
+tests/test_certificate.py and scripts/certificate_table.py.
 """
-
-import sys
-from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
 from scipy.integrate import solve_ivp
 
-REPO_ROOT = Path(__file__).resolve().parent.parent
-ROBOTS_DIR = REPO_ROOT / "robots"
-sys.path.insert(0, str(REPO_ROOT / "scripts"))
-import reference_closed_loop as reference  # noqa: E402
+from robofmu_scripts import ROBOTS_DIR, reference
 
 # The cases of docs/certificate.md section 9: a circle of 5 cm radius and 4 s period, K = 5 I,
 # alpha = 2, z0 = 1 cm in a 2 cm tube. `extra` are the flags robofmu needs for the case.
@@ -46,8 +40,9 @@ class Model:
 
     def __init__(self, case, free_joints):
         spec = CASES[case]
-        drives = None if "--drives" in spec["extra"] else "beside"
-        self.rob = reference.RobotReference(ROBOTS_DIR / f"{spec['robot']}.urdf", spec["task"], drives=drives)
+        # Rigid joints, as robofmu has them for these cases: the PUMA 560 runs with --drives none,
+        # the UR5's drive file publishes no armature, the CICESE arm has no drive file.
+        self.rob = reference.RobotReference(ROBOTS_DIR / f"{spec['robot']}.urdf", spec["task"])
         self.trajectory = reference.Trajectory(shape="circle", x0=np.array(spec["x0"], float), radius=0.05,
                                                period=PERIOD, circle_axes=spec["axes"])
         self.n, self.m = self.rob.dof, self.rob.task_dimension
