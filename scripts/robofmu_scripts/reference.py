@@ -85,8 +85,8 @@ class RobotReference:
     """Chain root -> tip of a URDF in Pinocchio; off-chain joints locked at 0 (as robofmu does)."""
 
     def __init__(self, urdf, task, tip=None, gravity=(0.0, 0.0, -9.81), drives=None):
-        """`drives`: {field of DRIVE_FIELDS: per-joint values}, a field left out is RIGID's; None:
-        rigid joints without motor or friction."""
+        """`drives`: {field of DRIVE_FIELDS: per-joint values}, e.g. system_drive_trains(ssp); a field
+        left out, or drives None, takes RIGID's value: no motor, no friction."""
         if task not in TASK_DIMENSIONS:
             raise ValueError(f"unknown task {task!r}; one of {', '.join(TASK_DIMENSIONS)}")
         tip = tip or single_leaf_link(urdf)
