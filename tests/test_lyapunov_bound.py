@@ -8,10 +8,11 @@ import subprocess
 
 import numpy as np
 
-from conftest import ROBOTS_DIR
+from robofmu_scripts import ROBOTS_DIR
 
-CICESE = ["--robot", str(ROBOTS_DIR / "cicese_2dof.urdf"), "--task", "planar-xz", "--trajectory", "default",
-          "--tube", "0.02", "--json"]
+CICESE = ["--robot", str(ROBOTS_DIR / "cicese_2dof.urdf"), "--task", "planar-xz", "--json"]
+CIRCLE = ["--trajectory", "shape=circle;x0=-0.56,-0.28;radius=0.05;period=4;axes=1,2", "--tube", "0.05",
+          "--q0=0.3,1.6"]
 
 
 def tune(robofmu, *args):
@@ -30,7 +31,7 @@ def lambda_min_p1(alpha, kp, lmin, lmax):
 
 
 def test_the_paper_design_reports_lambda_min_of_p1(robofmu):
-    d = tune(robofmu, "--z0", "0.001")
+    d = tune(robofmu, *CIRCLE, "--z0", "0.005", "--search")
     expected = lambda_min_p1(d["alpha"], d["kp"], d["lambda_min_M"], d["lambda_max_M"])
     assert np.isclose(d["lambda1_paper"], expected, rtol=1e-12, atol=0)
     alpha_39 = 2 * d["kp"] * d["lambda_min_M"] / (d["lambda_max_M"] ** 2 - d["lambda_min_M"] ** 2)
@@ -38,7 +39,7 @@ def test_the_paper_design_reports_lambda_min_of_p1(robofmu):
 
 
 def test_the_practical_conditions_report_lambda_min_of_p1(robofmu):
-    c = tune(robofmu, "--practical", "--no-run")["conditions"]
+    c = tune(robofmu, "--trajectory", "default", "--tube", "0.02", "--practical", "--no-run")["conditions"]
     alpha = c["ki"] / c["kp_min"]
     expected = lambda_min_p1(alpha, c["kp_min"], c["lambda_min_M"], c["lambda_max_M"])
     assert np.isclose(c["39"]["lambda1_paper"], expected, rtol=1e-12, atol=0)
