@@ -27,7 +27,7 @@ fn tuning(c: &mut Criterion) {
             z0: *z0,
             tube_radius: case.tube,
             sampling: Sampling::default(),
-            gains: GainChoice::Search,
+            gains: GainChoice::Search { c_target: None },
         };
         group.bench_function(format!("tune_search/{name}"), |b| {
             b.iter(|| tune(black_box(&problem), &mut Silent).unwrap())

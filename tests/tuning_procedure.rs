@@ -354,7 +354,7 @@ fn the_outputs_satisfy_56_to_59_exactly() {
     let d = design(&b, 1e-4, &gains).unwrap();
     check_equations(&b, &d);
     forms.push(d.rate_form);
-    let d = search_gains(&b, 1e-4).unwrap();
+    let d = search_gains(&b, 1e-4, None).unwrap();
     check_equations(&b, &d);
     forms.push(d.rate_form);
     for form in [
@@ -362,6 +362,28 @@ fn the_outputs_satisfy_56_to_59_exactly() {
         PseudoInverseRateForm::GrowingWithSpeed,
     ] {
         assert!(forms.contains(&form), "{form:?} not exercised");
+    }
+}
+
+#[test]
+fn a_target_for_c_gives_the_least_gamma_that_reaches_it() {
+    let b = cicese().bounds();
+    let z0 = 0.001;
+    let free = search_gains(&b, z0, None).unwrap();
+    for factor in [0.5, 0.1] {
+        let target = factor * free.c;
+        let d = search_gains(&b, z0, Some(target)).unwrap();
+        check_equations(&b, &d);
+        assert!(d.c <= target, "c = {} above the target {target}", d.c);
+        assert!(d.sigma <= b.tube_radius, "sigma = {} leaves the tube", d.sigma);
+        assert!(
+            d.gamma >= free.gamma,
+            "a tighter c with a smaller gamma than the free search's"
+        );
+    }
+    match search_gains(&b, z0, Some(1e-30)) {
+        Err(DesignError::TargetUnreached { target, c, .. }) => assert!(target == 1e-30 && c > target),
+        other => panic!("an unreachable target gave {other:?}"),
     }
 }
 
@@ -436,10 +458,18 @@ fn disturbance_bound_holds(case: &Case, tuned: &Tuned, samples: usize) -> f64 {
 #[test]
 fn the_appendix_a_disturbance_bound_holds_along_the_rmrc_law() {
     let case = cicese();
-    let tuned = tune(&problem(&case, 0.001, GainChoice::Search), &mut Silent).unwrap();
+    let tuned = tune(
+        &problem(&case, 0.001, GainChoice::Search { c_target: None }),
+        &mut Silent,
+    )
+    .unwrap();
     let cicese_ratio = disturbance_bound_holds(&case, &tuned, 300);
     let case = puma();
-    let tuned = tune(&problem(&case, 1e-4, GainChoice::Search), &mut Silent).unwrap();
+    let tuned = tune(
+        &problem(&case, 1e-4, GainChoice::Search { c_target: None }),
+        &mut Silent,
+    )
+    .unwrap();
     let puma_ratio = disturbance_bound_holds(&case, &tuned, 200);
     println!("largest |d| / (s2 |z|^2 + s1 |z| + s0): CICESE {cicese_ratio:.4}, PUMA {puma_ratio:.4}");
 }
@@ -507,14 +537,22 @@ fn failing_designs_name_their_condition() {
 fn the_cicese_arm_gets_consistent_designs() {
     let case = cicese();
     // Searched gains, first tube wide enough.
-    let tuned = tune(&problem(&case, 0.001, GainChoice::Search), &mut Silent).unwrap();
+    let tuned = tune(
+        &problem(&case, 0.001, GainChoice::Search { c_target: None }),
+        &mut Silent,
+    )
+    .unwrap();
     let d = &tuned.design;
     assert!(d.sigma <= tuned.bounds.tube_radius && !tuned.bounds.redundant());
     check_equations(&tuned.bounds, d);
     print_design("CICESE search, |z0| = 0.001", &tuned);
 
     // |z0| = 0.01 needs sigma >= sqrt(lmax/lmin) |z0| > 0.05: the tube is widened.
-    let tuned = tune(&problem(&case, 0.01, GainChoice::Search), &mut Silent).unwrap();
+    let tuned = tune(
+        &problem(&case, 0.01, GainChoice::Search { c_target: None }),
+        &mut Silent,
+    )
+    .unwrap();
     assert!(tuned.rounds.len() >= 2 && tuned.bounds.tube_radius > case.tube);
     assert!(tuned.design.sigma <= tuned.bounds.tube_radius);
     assert!(tuned.design.settling_time == 0.0 || tuned.design.z0 > tuned.design.eta_prime);
@@ -545,7 +583,11 @@ fn request_gains(b: &RegionBounds) -> Gains {
 #[test]
 fn the_puma_560_gets_a_consistent_design() {
     let case = puma();
-    let tuned = tune(&problem(&case, 1e-4, GainChoice::Search), &mut Silent).unwrap();
+    let tuned = tune(
+        &problem(&case, 1e-4, GainChoice::Search { c_target: None }),
+        &mut Silent,
+    )
+    .unwrap();
     let d = &tuned.design;
     assert!(tuned.bounds.redundant());
     assert!(d.sigma <= tuned.bounds.tube_radius);

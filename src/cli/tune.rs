@@ -58,6 +58,10 @@ pub struct TuneArgs {
     /// Search kp, the ki fraction, K and theta for the smallest gamma.
     #[arg(long)]
     search: bool,
+    /// With --search: the smallest gamma whose ultimate bound c (|z(t)| <= c after T) is
+    /// at most C.
+    #[arg(long = "c", value_name = "C", requires = "search")]
+    c_target: Option<f64>,
     /// ki = F ki_max with ki_max from the strict (40); F in (0, 1).
     #[arg(long, value_name = "F", default_value_t = 0.5, conflicts_with = "search")]
     ki_fraction: f64,
@@ -88,7 +92,9 @@ pub fn run(args: &TuneArgs) -> ExitCode {
     }
     let z0 = args.z0.expect("clap requires --z0 without --practical");
     let gains = if args.search {
-        GainChoice::Search
+        GainChoice::Search {
+            c_target: args.c_target,
+        }
     } else {
         GainChoice::Request(GainRequest {
             kp: args.kp,
@@ -199,6 +205,9 @@ fn check_ranges(args: &TuneArgs) -> Result<(), String> {
     }
     if let Some(kp) = args.kp {
         positive("kp", kp, "", "")?;
+    }
+    if let Some(c) = args.c_target {
+        positive("c", c, "", "")?;
     }
     fraction("ki-fraction", args.ki_fraction, "(40) ki < ki_max is strict")?;
     if let Some(k) = args.task_gain {

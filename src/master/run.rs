@@ -268,9 +268,10 @@ pub fn run(
         inside: Duration::ZERO,
         timed_calls: 0,
     };
+    // Before the count starts: a progress bar may allocate its label.
+    progress.begin("simulating", timing.steps as u64);
     let started = Instant::now();
     let allocations_before = allocations();
-    progress.begin("simulating", timing.steps as u64);
     let mut reported = 0;
     let mut progress_allocations = 0;
     let mut last_drawn = started;

@@ -54,8 +54,11 @@ impl GainRequest {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum GainChoice {
     Request(GainRequest),
-    /// The gains with the smallest gamma ([`search_gains`]).
-    Search,
+    /// The gains with the smallest gamma ([`search_gains`]) whose ultimate bound c is at
+    /// most the target, if one is given.
+    Search {
+        c_target: Option<f64>,
+    },
     /// Given diagonal gains with one alpha ([`design_diagonal`]): kp = min_i kp_i,
     /// kp_max = max_i kp_i, ki = alpha kp (None: half of (40)'s ki_max), K, theta.
     Diagonal {
@@ -71,7 +74,7 @@ impl GainChoice {
     fn design(&self, bounds: &RegionBounds, z0: f64) -> Result<Design, DesignError> {
         match *self {
             GainChoice::Request(request) => design(bounds, z0, &request.resolve(bounds)),
-            GainChoice::Search => search_gains(bounds, z0),
+            GainChoice::Search { c_target } => search_gains(bounds, z0, c_target),
             GainChoice::Diagonal {
                 kp,
                 kp_max,

@@ -121,6 +121,11 @@ pub enum DesignError {
     /// s2 = 0 (no Coriolis forces): (57) does not fix eps.
     #[error("s2 = 0 (no Coriolis forces in the region): (57) does not bound eps")]
     NoCoriolis,
+    /// The search found no gains whose ultimate bound c reaches the target.
+    #[error(
+        "no gains reach the ultimate bound c <= {target} with sigma inside the tube: the best found has c = {c} (gamma = {gamma}); give a larger --c or --tube, or a smaller --z0"
+    )]
+    TargetUnreached { target: f64, c: f64, gamma: f64 },
 }
 
 /// (40)'s ki_max = 2 kp^2 lambda_min{M} / (lambda_max{M}^2 - lambda_min{M}^2).
@@ -389,17 +394,19 @@ pub fn design_diagonal(
     let growing = complete(growing);
     let radius = bounds.tube_radius;
     Ok(match at_speed_bound.map(complete) {
-        Some(bounded) if preference(&bounded, radius) <= preference(&growing, radius) => bounded,
+        Some(bounded) if preference(&bounded, radius, None) <= preference(&growing, radius, None) => bounded,
         _ => growing,
     })
 }
 
 /// Orders designs, smaller first: those whose sigma stays inside the tube of the
-/// region (the bounds hold there) by gamma, then the others by sigma.
-pub fn preference(design: &Design, tube_radius: f64) -> (bool, f64) {
-    if design.sigma <= tube_radius {
+/// region (the bounds hold there) and whose c is at most `c_target` by gamma, then the
+/// others by how far they are off: the larger of sigma / rho and c / c_target.
+pub fn preference(design: &Design, tube_radius: f64, c_target: Option<f64>) -> (bool, f64) {
+    let off_target = c_target.map_or(0.0, |target| design.c / target);
+    if design.sigma <= tube_radius && off_target <= 1.0 {
         (false, design.gamma)
     } else {
-        (true, design.sigma)
+        (true, (design.sigma / tube_radius).max(off_target))
     }
 }

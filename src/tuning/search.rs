@@ -25,6 +25,48 @@ const REFINE_HALVINGS: usize = 12;
 /// along a direction that leaves the useful range).
 const MOVES_PER_STEP: usize = 40;
 
+/// Bisection steps on theta's logit for a target c.
+const THETA_BISECTIONS: usize = 80;
+/// theta's logit where the bisection starts: theta from about 1e-26 to 0.999.
+const THETA_LOGIT_RANGE: (f64, f64) = (-60.0, 6.9);
+
+/// The design at the gains of `c` with theta the largest whose c is at most `target`: c grows
+/// and gamma falls with theta, so this is the least gamma these kp, ki and K reach it with.
+fn design_reaching(
+    bounds: &RegionBounds,
+    z0: f64,
+    c: Coordinates,
+    target: f64,
+) -> Result<Design, DesignError> {
+    let at = |theta_logit: f64| {
+        let mut c = c;
+        c.0[3] = theta_logit;
+        design(bounds, z0, &c.gains(bounds))
+    };
+    let reaches = |theta_logit: f64| at(theta_logit).is_ok_and(|d| d.c <= target);
+    let (mut lo, mut hi) = THETA_LOGIT_RANGE;
+    if reaches(hi) {
+        return at(hi);
+    }
+    let least = at(lo)?;
+    if least.c > target {
+        return Err(DesignError::TargetUnreached {
+            target,
+            c: least.c,
+            gamma: least.gamma,
+        });
+    }
+    for _ in 0..THETA_BISECTIONS {
+        let mid = 0.5 * (lo + hi);
+        if reaches(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    at(lo)
+}
+
 fn logistic(x: f64) -> f64 {
     1.0 / (1.0 + (-x).exp())
 }
@@ -46,16 +88,22 @@ impl Coordinates {
 }
 
 /// The gains (kp, ki as a fraction of ki_max, lambda{K}, theta) with the smallest
-/// gamma whose sigma stays inside the region's tube: a coarse grid, then pattern
-/// search (coordinate steps, halved when none helps) from the best grid point.
-pub fn search_gains(bounds: &RegionBounds, z0: f64) -> Result<Design, DesignError> {
+/// gamma whose sigma stays inside the region's tube (and whose ultimate bound c is at
+/// most `c_target`, if given): a coarse grid, then pattern search (coordinate steps,
+/// halved when none helps) from the best grid point.
+pub fn search_gains(bounds: &RegionBounds, z0: f64, c_target: Option<f64>) -> Result<Design, DesignError> {
     let radius = bounds.tube_radius;
     let mut best: Option<(Coordinates, Design, (bool, f64))> = None;
     let mut first_error = None;
+    // With a target, theta is no coordinate: it is the largest that reaches it.
+    let evaluate = |c: Coordinates| match c_target {
+        None => design(bounds, z0, &c.gains(bounds)),
+        Some(target) => design_reaching(bounds, z0, c, target),
+    };
     let mut consider = |c: Coordinates, best: &mut Option<(Coordinates, Design, (bool, f64))>| -> bool {
-        match design(bounds, z0, &c.gains(bounds)) {
+        match evaluate(c) {
             Ok(d) => {
-                let score = preference(&d, radius);
+                let score = preference(&d, radius, c_target);
                 if best.as_ref().is_none_or(|(_, _, s)| score < *s) {
                     *best = Some((c, d, score));
                     return true;
@@ -71,7 +119,12 @@ pub fn search_gains(bounds: &RegionBounds, z0: f64) -> Result<Design, DesignErro
     for &log_kp in &GRID_LOG_KP {
         for &ki_logit in &GRID_KI_LOGIT {
             for &excess in &GRID_LOG_GAIN_EXCESS {
-                for &theta_logit in &GRID_THETA_LOGIT {
+                let thetas = if c_target.is_some() {
+                    &[0.0][..]
+                } else {
+                    &GRID_THETA_LOGIT[..]
+                };
+                for &theta_logit in thetas {
                     let c = Coordinates([log_kp, ki_logit, excess, theta_logit]);
                     consider(c, &mut best);
                 }
@@ -85,7 +138,7 @@ pub fn search_gains(bounds: &RegionBounds, z0: f64) -> Result<Design, DesignErro
     for _ in 0..REFINE_HALVINGS {
         for _ in 0..MOVES_PER_STEP {
             let mut moved = false;
-            for k in 0..4 {
+            for k in 0..if c_target.is_some() { 3 } else { 4 } {
                 for sign in [1.0, -1.0] {
                     let mut c = centre;
                     c.0[k] += sign * steps[k];
