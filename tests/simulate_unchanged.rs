@@ -1,17 +1,36 @@
 //! The shipped robots' exported systems, run by the library's master, give the summaries
 //! recorded in tests/data/simulate_summaries.json to 12 significant digits: a change of the
-//! code's structure changes no number a user sees.
+//! code's structure changes no number a user sees. Their loops allocate nothing, even when
+//! what reports the progress does.
 
 use robofmu::design::{ExportPlan, ExportRequest, RobotSource};
 use robofmu::kinematics::TaskSpace;
+use robofmu::master::allocation_count::CountingAllocator;
 use robofmu::master::{Request, Scheme, simulate};
 use robofmu::package::linux_library;
-use robofmu::progress::Silent;
+use robofmu::progress::Progress;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+#[global_allocator]
+static ALLOCATOR: CountingAllocator = CountingAllocator;
+
 const STOP: f64 = 1.5;
+
+/// A progress report that allocates at every call, as a progress bar's label does.
+#[derive(Default)]
+struct AllocatingProgress(Vec<String>);
+
+impl Progress for AllocatingProgress {
+    fn begin(&mut self, stage: &str, total: u64) {
+        self.0.push(format!("{stage}: {total}"));
+    }
+
+    fn advance(&mut self, steps: u64) {
+        self.0.push(steps.to_string());
+    }
+}
 const DIGITS: f64 = 1e-12;
 
 /// librobofmu.so of this code, built with this test's profile: `cargo test` builds the
@@ -118,8 +137,11 @@ fn the_shipped_systems_run_as_recorded() {
                 record_every: None,
                 settle: None,
             };
-            let report = simulate(&request, &mut Silent).unwrap();
+            let mut progress = AllocatingProgress::default();
+            let report = simulate(&request, &mut progress).unwrap();
             assert_close(&recorded[&key], &report.to_json(), &key);
+            assert!(!progress.0.is_empty(), "{key}: no progress reported");
+            assert_eq!(report.statistics.allocations, 0, "{key}: the loop allocated");
         }
     }
 }
