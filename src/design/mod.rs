@@ -25,7 +25,7 @@ pub use export_plan::{
     ExportPlan, ExportRequest, LoopSource, default_name, default_stop_time, read_design, read_design_for,
 };
 pub use input::{DesignInput, InputError};
-pub use json::{bounds_json, finite_or_null, merge};
+pub use json::{bounds_json, merge};
 pub use paper::{
     DriveLimits, REDUNDANT_CAVEAT, paper_certificate, paper_design_file, tune_paper, tuned_json,
 };
@@ -33,4 +33,4 @@ pub use paper_table::{rounds_table, tuned_table};
 pub use practical::{Conditions, LOWERED_KI_FRACTION, Observed, Practical, practical};
 pub use robot_source::{LoadedRobot, RobotSource};
 pub use start::start_on_trajectory;
-pub use table::{row, significant, vector};
+pub use table::{significant, vector};

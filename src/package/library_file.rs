@@ -7,7 +7,7 @@ use std::path::Path;
 
 /// The bytes of the robofmu shared library every FMU carries: `library`, or
 /// librobofmu.so next to this program.
-pub fn read_library(library: Option<&Path>) -> Result<Vec<u8>, String> {
+fn read_library(library: Option<&Path>) -> Result<Vec<u8>, String> {
     let path = match library {
         Some(path) => path.to_owned(),
         None => std::env::current_exe()

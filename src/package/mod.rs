@@ -13,7 +13,7 @@ mod validation;
 pub use archive::{ExportedFmu, PlatformLibrary, export_fmu, write_fmu, write_zip};
 pub use closed_loop::ClosedLoopExport;
 pub use fmu_reader::FmuArchive;
-pub use library_file::{LibraryError, linux_library, platform_library, read_library};
+pub use library_file::{LibraryError, linux_library, platform_library};
 pub use platform_binary::{FMI2_CS_FUNCTIONS, PLATFORMS, PlatformBinary, read_platform_binary};
 pub use system_archive::{PackagedUnit, Plant, SystemSource, closed_loop_system, export_system};
 pub use validation::{Validation, validate};
