@@ -17,6 +17,9 @@ use robofmu::tuning::{
 use robofmu::{Robot, Workspace};
 use tuning_cases::{Case, cicese, in_ball, puma, random_region_points, unit};
 
+/// The search for the least gamma, without a target for c.
+const FREE_SEARCH: GainChoice = GainChoice::Search { c_target: None };
+
 fn problem(case: &Case, z0: f64, gains: GainChoice) -> TuneProblem<'_> {
     TuneProblem {
         robot: &case.robot,
@@ -458,18 +461,10 @@ fn disturbance_bound_holds(case: &Case, tuned: &Tuned, samples: usize) -> f64 {
 #[test]
 fn the_appendix_a_disturbance_bound_holds_along_the_rmrc_law() {
     let case = cicese();
-    let tuned = tune(
-        &problem(&case, 0.001, GainChoice::Search { c_target: None }),
-        &mut Silent,
-    )
-    .unwrap();
+    let tuned = tune(&problem(&case, 0.001, FREE_SEARCH), &mut Silent).unwrap();
     let cicese_ratio = disturbance_bound_holds(&case, &tuned, 300);
     let case = puma();
-    let tuned = tune(
-        &problem(&case, 1e-4, GainChoice::Search { c_target: None }),
-        &mut Silent,
-    )
-    .unwrap();
+    let tuned = tune(&problem(&case, 1e-4, FREE_SEARCH), &mut Silent).unwrap();
     let puma_ratio = disturbance_bound_holds(&case, &tuned, 200);
     println!("largest |d| / (s2 |z|^2 + s1 |z| + s0): CICESE {cicese_ratio:.4}, PUMA {puma_ratio:.4}");
 }
@@ -537,22 +532,14 @@ fn failing_designs_name_their_condition() {
 fn the_cicese_arm_gets_consistent_designs() {
     let case = cicese();
     // Searched gains, first tube wide enough.
-    let tuned = tune(
-        &problem(&case, 0.001, GainChoice::Search { c_target: None }),
-        &mut Silent,
-    )
-    .unwrap();
+    let tuned = tune(&problem(&case, 0.001, FREE_SEARCH), &mut Silent).unwrap();
     let d = &tuned.design;
     assert!(d.sigma <= tuned.bounds.tube_radius && !tuned.bounds.redundant());
     check_equations(&tuned.bounds, d);
     print_design("CICESE search, |z0| = 0.001", &tuned);
 
     // |z0| = 0.01 needs sigma >= sqrt(lmax/lmin) |z0| > 0.05: the tube is widened.
-    let tuned = tune(
-        &problem(&case, 0.01, GainChoice::Search { c_target: None }),
-        &mut Silent,
-    )
-    .unwrap();
+    let tuned = tune(&problem(&case, 0.01, FREE_SEARCH), &mut Silent).unwrap();
     assert!(tuned.rounds.len() >= 2 && tuned.bounds.tube_radius > case.tube);
     assert!(tuned.design.sigma <= tuned.bounds.tube_radius);
     assert!(tuned.design.settling_time == 0.0 || tuned.design.z0 > tuned.design.eta_prime);
@@ -583,11 +570,7 @@ fn request_gains(b: &RegionBounds) -> Gains {
 #[test]
 fn the_puma_560_gets_a_consistent_design() {
     let case = puma();
-    let tuned = tune(
-        &problem(&case, 1e-4, GainChoice::Search { c_target: None }),
-        &mut Silent,
-    )
-    .unwrap();
+    let tuned = tune(&problem(&case, 1e-4, FREE_SEARCH), &mut Silent).unwrap();
     let d = &tuned.design;
     assert!(tuned.bounds.redundant());
     assert!(d.sigma <= tuned.bounds.tube_radius);
