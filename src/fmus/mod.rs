@@ -10,6 +10,7 @@ mod pi_gains;
 mod plant_state;
 mod resources;
 mod rmrc;
+mod rosenbrock;
 mod torque_limit;
 mod trajectory;
 
