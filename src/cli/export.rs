@@ -186,13 +186,24 @@ fn describe_loop(robot: &Robot, plan: &ExportPlan) -> String {
                 d.radius
             );
             let drive = &d.drive;
+            let gains = &d.parameters.drive;
+            let alphas: Vec<f64> = robot
+                .joints
+                .iter()
+                .enumerate()
+                .map(|(i, joint)| gains.ki[i] / (gains.kp[i] + joint.drive.viscous))
+                .collect();
+            let (slowest, fastest) = alphas
+                .iter()
+                .fold((f64::INFINITY, 0.0f64), |(a, b), x| (a.min(*x), b.max(*x)));
             let _ = writeln!(
                 out,
-                "drive: Kp_i = {} rad/s * max M_ii + viscous_i / 2, Ki_i = {:.3} 1/s * Kp_i (slowest velocity mode {:.1} rad/s); task gain K = {} 1/s",
-                drive.bandwidth,
-                d.parameters.drive.ki[0] / d.parameters.drive.kp[0],
-                drive.slowest_mode,
-                drive.task_gain
+                "drive: Kp_i = {} rad/s * max M_ii + viscous_i / 2 (slowest velocity mode {:.1} rad/s); task gain K = {} 1/s",
+                drive.bandwidth, drive.slowest_mode, drive.task_gain
+            );
+            let _ = writeln!(
+                out,
+                "  integral: Ki_i = alpha_i (Kp_i + viscous_i), alpha_i = min((Kp_i + viscous_i) / max M_ii, 0.4 / h) = {slowest:.4}..{fastest:.4} 1/s: friction and gravity changes are absorbed within about 1 / alpha_i"
             );
             print_step_limits(&mut out, &plan.step_limits, step);
             let turn_rate = std::f64::consts::TAU / PERIOD;

@@ -8,7 +8,16 @@
 //! stable for Kp < B coth(h B / 2M) (Gauss-Seidel) and Kp < B / (1 - exp(-h B / M))
 //! (Jacobi), and both exceed 0.4 M / h + B / 2, the most this rule gives (b h <= 0.4);
 //! [`super::StepLimits`] computes the coupled limit.
-
+//!
+//! The integral is what beats the disturbances a velocity loop meets: gravity and the
+//! inertial torques change along the path, and Coulomb friction flips by 2 coulomb_i at
+//! every reversal of a joint, which leaves the joint 2 coulomb_i / Ki_i behind until the
+//! integral has absorbed it. So each joint's integral is as fast as its own loop allows:
+//! Ki_i = alpha_i (Kp_i + B_i), with alpha_i its velocity bandwidth w_i = (Kp_i + B_i) / D_i
+//! (the loop D s^2 + (Kp + B) s + Ki then has damping ratio 1/2), and alpha_i h <= 0.4
+//! where friction makes w_i faster than the step: such a joint's speed settles within a
+//! step, and its integral is a sampled integrator, stable for alpha h < 1 (0.618 with two
+//! steps of delay).
 use super::StepLimits;
 use crate::contract::DriveGains;
 use crate::dynamics::{crba, gravity};
@@ -20,10 +29,22 @@ use nalgebra::{DMatrix, DVector};
 /// v(k+1) = v(k) - h M^-1 Kp v(k-d) is stable for a < 1 with one step of delay
 /// (d = 1) and for a < 0.618 with two (libcosim's parallel stepping of Rmrc and PiDrive).
 pub const STEP_MARGIN: f64 = 0.4;
-/// The task gain K and the PI zero alpha = ki / kp sit at this fraction of the slowest
-/// velocity mode: the task loop is then well inside the velocity loop, and every
-/// mode s^2 + w s + alpha w (w >= slowest) is critically damped or better.
+/// The paper's scalar case: the PI zero alpha = ki / kp and the task gain K sit at this
+/// fraction of the slowest velocity mode: the task loop is then well inside the velocity
+/// loop, and every mode s^2 + w s + alpha w (w >= slowest) is critically damped or better.
 const SLOWEST_MODE_FRACTION: f64 = 0.25;
+/// With per-joint integrals, whose modes are damped by their own joint's loop, the task
+/// gain can sit at half the slowest velocity mode.
+const PER_JOINT_TASK_FRACTION: f64 = 0.5;
+
+/// How the integral gains are chosen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum IntegralRule {
+    /// One alpha = Ki_i / Kp_i for every joint, as the paper's tuning takes it.
+    Uniform,
+    /// Each joint's integral as fast as its own loop allows (see the module's comment).
+    PerJoint,
+}
 /// The task gain is no larger than this (1/s).
 const MAX_TASK_GAIN: f64 = 20.0;
 
@@ -73,6 +94,7 @@ pub fn drive_defaults(
     configurations: &[Vec<f64>],
     step: f64,
     max_bandwidth: f64,
+    integral: IntegralRule,
 ) -> DriveDefaults {
     let n = robot.dof();
     let mut inertia = vec![0.0f64; n];
@@ -85,13 +107,27 @@ pub fn drive_defaults(
     let (slow, coupling) = velocity_modes(robot, ws, configurations, &inertia);
     let bandwidth = round_down((STEP_MARGIN / (step * coupling)).min(max_bandwidth));
     let slowest_mode = bandwidth * slow;
-    let alpha = SLOWEST_MODE_FRACTION * slowest_mode;
     let kp: Vec<f64> = inertia
         .iter()
         .zip(&robot.joints)
         .map(|(d, joint)| bandwidth * d + joint.drive.viscous / 2.0)
         .collect();
-    let ki: Vec<f64> = kp.iter().map(|k| alpha * k).collect();
+    let (ki, task_fraction): (Vec<f64>, f64) = match integral {
+        IntegralRule::Uniform => {
+            let alpha = SLOWEST_MODE_FRACTION * slowest_mode;
+            (kp.iter().map(|k| alpha * k).collect(), SLOWEST_MODE_FRACTION)
+        }
+        IntegralRule::PerJoint => {
+            let ki = (0..n)
+                .map(|i| {
+                    let damping = kp[i] + robot.joints[i].drive.viscous;
+                    let alpha = (damping / inertia[i]).min(STEP_MARGIN / step);
+                    alpha * damping
+                })
+                .collect();
+            (ki, PER_JOINT_TASK_FRACTION)
+        }
+    };
     let g = gravity(robot, ws, &configurations[0]);
     let xi0 = (0..n).map(|i| g[i] / ki[i]).collect();
     let step_limits = StepLimits::of(robot, ws, configurations, &kp);
@@ -102,7 +138,7 @@ pub fn drive_defaults(
             ki,
             xi0,
         },
-        task_gain: round_down((SLOWEST_MODE_FRACTION * slowest_mode).min(MAX_TASK_GAIN)),
+        task_gain: round_down((task_fraction * slowest_mode).min(MAX_TASK_GAIN)),
         bandwidth,
         inertia,
         coupling,

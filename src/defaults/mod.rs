@@ -9,7 +9,7 @@ mod ready_pose;
 mod start_circle;
 mod step_limit;
 
-pub use drive_bandwidth::{DriveDefaults, STEP_MARGIN, drive_defaults, velocity_modes};
+pub use drive_bandwidth::{DriveDefaults, IntegralRule, STEP_MARGIN, drive_defaults, velocity_modes};
 pub use ready_pose::{Conditioning, chain_length, joint_range, ready_pose_candidates};
 pub use start_circle::{PERIOD, RADII, circle, start_circle};
 pub use step_limit::StepLimits;
@@ -124,7 +124,14 @@ pub fn loop_defaults(
         }
     };
     let score = conditioning.at(robot, &mut ws, &q0).unwrap_or(0.0);
-    let drive = drive_defaults(robot, &mut ws, &samples, step, f64::INFINITY);
+    let drive = drive_defaults(
+        robot,
+        &mut ws,
+        &samples,
+        step,
+        f64::INFINITY,
+        IntegralRule::PerJoint,
+    );
     let radius = match trajectory.shape {
         crate::control::trajectory::Shape::Circle { radius, .. } => radius,
         _ => 0.0,

@@ -19,7 +19,7 @@ use crate::Workspace;
 use crate::contract::identifier;
 use crate::contract::{DesignFile, DesignTarget};
 use crate::contract::{DriveGains, LoopParameters};
-use crate::defaults::{DriveDefaults, StepLimits, drive_defaults};
+use crate::defaults::{DriveDefaults, IntegralRule, StepLimits, drive_defaults};
 use crate::dynamics::gravity;
 use crate::master::{self, Scheme, Tracking};
 use crate::package::{ClosedLoopExport, PlatformLibrary};
@@ -110,7 +110,15 @@ pub fn practical(
     )
     .map_err(|e| e.to_string())?;
     let configurations: Vec<Vec<f64>> = region.centre.iter().map(|p| p.q.clone()).collect();
-    let drive = drive_defaults(robot, &mut ws, &configurations, step, TAU * bandwidth_hz);
+    // The paper's procedure takes one alpha for every joint.
+    let drive = drive_defaults(
+        robot,
+        &mut ws,
+        &configurations,
+        step,
+        TAU * bandwidth_hz,
+        IntegralRule::Uniform,
+    );
     let gains = &drive.gains;
     let nominal_torque = nominal_peak_torque(robot, &mut ws, input.space, &input.trajectory, &region.centre)?;
     if let Some(i) = (0..n).find(|&i| nominal_torque[i] > robot.joints[i].drive.torque_limit) {

@@ -1,7 +1,8 @@
 use super::plant_state::PlantState;
+use super::rosenbrock::{JointForces, Ros2, StepControl};
 use super::{Log, Unit};
-use crate::contract::signals::{LIMIT_INPUT_TORQUE, MAX_RK4_STEP, TAU};
-use crate::contract::{LoopParameters, TableBuilder, Values, VariableTable};
+use crate::contract::signals::{LIMIT_INPUT_TORQUE, MAX_RK4_STEP, NEXT_SUBSTEP, TAU, TOLERANCE};
+use crate::contract::{LoopParameters, Signal, TableBuilder, Values, VariableTable};
 use crate::dynamics::{aba, crba};
 use crate::model::Robot;
 use crate::workspace::Workspace;
@@ -11,12 +12,16 @@ use std::ops::Range;
 /// The manipulator plant (M(q) + diag(armature)) qdd + C(q, qd) qd + g(q) + tau_f(qd) = tau,
 /// with qdd from ABA, the friction tau_f of the drive trains, and the torque held over
 /// each communication step (zero-order hold; clipped to +-tau_max with
-/// `limit_torque`). It integrates with the classical 4th-order Runge-Kutta method on
-/// substeps of at most `max_step` (default 1 ms): local error O(dt^5), global O(dt^4).
-/// Friction is a damper of up to D_f = viscous + coulomb / coulomb_width per joint
-/// (at rest); RK4 is stable for dt lambda < 2.78 on the real axis, so the substep is
-/// also kept below 1.39 / lambda_max(M(q0)^-1 D_f) (half the limit: M varies along the
-/// motion), which light joints with URDF damping need.
+/// `limit_torque`). Friction is a damper of up to D_f = viscous + coulomb / coulomb_width
+/// per joint (at rest). Where RK4 damps it at `max_step` (default 1 ms), the plant
+/// integrates with the classical 4th-order Runge-Kutta method on substeps of at most
+/// `max_step`: local error O(dt^5), global O(dt^4). RK4 is stable for dt lambda < 2.78
+/// on the real axis, so that takes max_step < 1.39 / lambda_max(M(q)^-1 D_f) (half the
+/// limit: M varies along the motion), with q at the last parameter change. Where the
+/// friction is stiffer (light joints with URDF damping), RK4 would need hundreds of
+/// substeps per millisecond; there the plant takes the error-controlled, L-stable ROS2
+/// steps of [`super::rosenbrock`] (`tolerance`, default 1e-5), with the friction's
+/// damping in W, as the DrivenManipulator does with its drive.
 pub struct Manipulator {
     table: VariableTable,
     robot: Robot,
@@ -24,8 +29,11 @@ pub struct Manipulator {
     tau: Range<usize>,
     plant: PlantState,
     stages: RungeKutta,
-    /// The largest substep the friction allows (s); infinite without friction.
+    /// The largest RK4 substep the friction allows (s); infinite without friction.
     friction_substep: f64,
+    tolerance: usize,
+    next_substep: usize,
+    stiff: Ros2,
 }
 
 /// Preallocated Runge-Kutta stages: slopes of q (= qd) and of qd (= qdd).
@@ -46,6 +54,8 @@ impl Manipulator {
         let mut t = TableBuilder::new(Some(&robot), None);
         let tau = t.zeros(&TAU.input());
         let plant = PlantState::declare(&mut t, defaults, &LIMIT_INPUT_TORQUE, &MAX_RK4_STEP, 1e-3);
+        let tolerance = t.real(&STIFF_TOLERANCE, DEFAULT_TOLERANCE);
+        let next_substep = t.real(&NEXT_SUBSTEP, 1e-3);
         let table = t.finish();
         let zeros = || DVector::zeros(n);
         let stages = RungeKutta {
@@ -65,7 +75,30 @@ impl Manipulator {
             plant,
             stages,
             friction_substep: f64::INFINITY,
+            tolerance,
+            next_substep,
+            stiff: Ros2::new(n, false),
         }
+    }
+}
+
+/// The local error tolerance of a ROS2 step where the friction is stiff: the loops of the
+/// friction-stiff arms of BENCHMARKS.md keep q within 1e-6 rad of a Radau plant's at it.
+const DEFAULT_TOLERANCE: f64 = 1e-5;
+const STIFF_TOLERANCE: Signal = TOLERANCE.described(
+    "local error tolerance of an internal ROS2 step, taken where the friction is too stiff for RK4 at max_step, relative to 1 + |y| (0: fixed steps of max_step)",
+);
+
+/// The torque held over the step, against the friction: no drive, no integral.
+struct HeldTorque<'a>(&'a DVector<f64>);
+
+impl JointForces for HeldTorque<'_> {
+    fn gains(&self, _i: usize) -> (f64, f64) {
+        (0.0, 0.0)
+    }
+
+    fn torque(&self, robot: &Robot, i: usize, _gains: (f64, f64), qd: f64, _xi: f64) -> (f64, f64) {
+        (self.0[i] - robot.joints[i].drive.friction(qd), 0.0)
     }
 }
 
@@ -103,6 +136,12 @@ impl Unit for Manipulator {
     }
 
     fn check_parameters(&self, v: &Values) -> Result<(), String> {
+        let tolerance = v.reals[self.tolerance];
+        if !(tolerance.is_finite() && tolerance >= 0.0) {
+            return Err(format!(
+                "tolerance = {tolerance} must be finite and >= 0 (0: fixed steps of max_step)"
+            ));
+        }
         self.plant.check(v)
     }
 
@@ -120,14 +159,26 @@ impl Unit for Manipulator {
     fn update_outputs(&mut self, _values: &mut Values, _time: f64, _log: &mut dyn Log) {}
 
     fn do_step(&mut self, v: &mut Values, time: f64, h: f64, log: &mut dyn Log) -> Result<(), String> {
+        let tau = self.tau.start;
+        self.plant.limit.watch(v, |v, i| v.reals[tau + i], time, log);
+        for i in 0..self.stages.tau.len() {
+            self.stages.tau[i] = self.plant.limit.apply(v, i, v.reals[tau + i]);
+        }
+        if self.friction_substep >= v.reals[self.plant.max_step] {
+            self.runge_kutta(v, h)?;
+        } else {
+            self.rosenbrock(v, time, h)?;
+        }
+        self.plant.finish_step(&self.robot, v, time, h, log)
+    }
+}
+
+impl Manipulator {
+    /// RK4 substeps of at most max_step, with the torque in `stages.tau`.
+    fn runge_kutta(&mut self, v: &mut Values, h: f64) -> Result<(), String> {
         let (substeps, dt) = self.plant.substeps(v, h, self.friction_substep)?;
         let (robot, ws, plant) = (&self.robot, &mut self.ws, &self.plant);
-        let tau = self.tau.start;
-        plant.limit.watch(v, |v, i| v.reals[tau + i], time, log);
         let s = &mut self.stages;
-        for i in 0..s.tau.len() {
-            s.tau[i] = plant.limit.apply(v, i, v.reals[tau + i]);
-        }
         for _ in 0..substeps {
             let q = &v.reals[plant.q.clone()];
             let qd = &v.reals[plant.qd.clone()];
@@ -158,6 +209,30 @@ impl Unit for Manipulator {
                 v.reals[plant.qd.start + i] += weight * dqd;
             }
         }
-        plant.finish_step(robot, v, time, h, log)
+        Ok(())
+    }
+
+    /// ROS2 steps with the friction's damping in W, with the torque in `stages.tau`.
+    fn rosenbrock(&mut self, v: &mut Values, time: f64, h: f64) -> Result<(), String> {
+        // L-stable: no friction limit on the substep.
+        let (_, fixed_step) = self.plant.substeps(v, h, f64::INFINITY)?;
+        let mut control = StepControl {
+            tolerance: v.reals[self.tolerance],
+            max_step: v.reals[self.plant.max_step],
+            fixed_step,
+            next_substep: v.reals[self.next_substep],
+        };
+        let state = [self.plant.q.clone(), self.plant.qd.clone()];
+        for (part, range) in state.iter().enumerate() {
+            self.stiff.y[part].copy_from_slice(&v.reals[range.clone()]);
+        }
+        let forces = HeldTorque(&self.stages.tau);
+        self.stiff
+            .step(&self.robot, &mut self.ws, &forces, &mut control, time, h)?;
+        v.reals[self.next_substep] = control.next_substep;
+        for (part, range) in state.into_iter().enumerate() {
+            v.reals[range].copy_from_slice(self.stiff.y[part].as_slice());
+        }
+        Ok(())
     }
 }
