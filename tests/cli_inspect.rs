@@ -83,10 +83,12 @@ fn bad_vectors_exit_with_code_2_naming_the_option() {
         let out = inspect(&args);
         let stderr = String::from_utf8(out.stderr).unwrap();
         assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
-        let first = stderr.lines().next().unwrap_or_default();
+        // The notes on the chain come first, then the error.
+        let mut lines = stderr.lines().skip_while(|l| l.starts_with("robofmu: note: "));
+        let error = lines.next().unwrap_or_default();
         let option = args[args.len() - 2];
         assert!(
-            first.starts_with("robofmu: error: ") && first.contains(option),
+            error.starts_with("robofmu: error: ") && error.contains(option),
             "{args:?}: {stderr}"
         );
         assert!(out.stdout.is_empty());

@@ -49,7 +49,7 @@ def test_a_default_tip_past_the_gripper_joint_is_reported_with_the_flange(robofm
     assert "joint6 (link06) -> jointGripper (gripperMover)" in note and "give --tip link06" in note, note
     flange = subprocess.run([str(robofmu), "inspect", "--robot", str(z1), "--tip", "link06"], capture_output=True,
                             text=True)
-    assert flange.returncode == 0 and "note:" not in flange.stderr, flange.stderr
+    assert flange.returncode == 0 and "gripper or finger joint" not in flange.stderr, flange.stderr
 
 
 def test_variable_descriptions_name_the_joint_or_task_coordinate_and_carry_units(robofmu, tmp_path):

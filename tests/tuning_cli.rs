@@ -51,8 +51,14 @@ fn bounds_json_names_every_bound_and_where_it_was_found() {
     args.push("--json");
     let out = robofmu(&args);
     let json = json_of(&out);
-    // No progress bar when stdout is not a terminal.
-    assert!(out.stderr.is_empty(), "{}", stderr(&out));
+    // No progress bar when stdout is not a terminal: stderr holds only the notes.
+    assert!(
+        stderr(&out)
+            .lines()
+            .all(|line| line.starts_with("robofmu: note: ")),
+        "{}",
+        stderr(&out)
+    );
     for key in [
         "lambda_min_M",
         "lambda_max_M",

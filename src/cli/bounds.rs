@@ -58,6 +58,9 @@ impl RegionArgs {
     /// options) runs once the input is loaded.
     pub fn load(&self, check: impl FnOnce() -> Result<(), String>) -> Result<DesignInput, InputError> {
         let loaded = self.robot.load().map_err(InputError::Failed)?;
+        if self.robot.drives_auto() {
+            eprintln!("robofmu: drive trains: {}", loaded.drives);
+        }
         let space: TaskSpace = self.task.parse().expect("clap checked the task name");
         let q0 = self.q0.as_ref().map(|q| &q.0[..]);
         let input = DesignInput::new(loaded, space, &self.trajectory, self.tube, q0)?;

@@ -10,8 +10,8 @@ pub mod simulate;
 pub mod tune;
 pub mod validate;
 
-use robofmu::design::{InputError, LoadedRobot, RobotSource};
-use std::path::PathBuf;
+use robofmu::design::{AUTO_DRIVES, InputError, LoadedRobot, RobotSource};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// Bad command-line input (wrong length, unparsable number): exit code 2, as clap uses.
@@ -29,13 +29,22 @@ pub struct RobotArgs {
     /// Drive file (TOML, one table per joint: gear ratio, rotor inertia, friction,
     /// torque limit) [default: <URDF stem>.drives.toml beside the URDF if there is
     /// one, else the URDF's <dynamics> friction; the embedded PUMA 560's own].
-    /// `none`: rigid joints without motor or friction (the paper's plant), torque
-    /// limits from the URDF.
-    #[arg(long, value_name = "FILE|none")]
+    /// `auto`: the drive file shipped with robofmu for the URDF's robot name whose
+    /// joint tables name exactly the chain's joints (PUMA 560, UR5, UR10, Franka
+    /// Panda, Kinova j2s6s200, UFactory xArm7; robots/README.md gives the sources),
+    /// else the URDF alone; which one, and why, is printed. `none`: rigid joints
+    /// without motor or friction (the paper's plant), torque limits from the URDF.
+    #[arg(long, value_name = "FILE|auto|none")]
     pub drives: Option<PathBuf>,
 }
 
 impl RobotArgs {
+    /// Whether `--drives auto` was given: commands that do not print the drive trains
+    /// then say on stderr which file it chose.
+    pub fn drives_auto(&self) -> bool {
+        self.drives.as_deref() == Some(Path::new(AUTO_DRIVES))
+    }
+
     /// Loads the robot, saying on stderr what the user should know about its chain.
     pub fn load(&self) -> Result<LoadedRobot, String> {
         let loaded = RobotSource {
@@ -44,7 +53,7 @@ impl RobotArgs {
             drives: self.drives.clone(),
         }
         .load()?;
-        if let Some(note) = &loaded.note {
+        for note in &loaded.notes {
             eprintln!("robofmu: note: {note}");
         }
         Ok(loaded)

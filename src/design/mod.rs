@@ -31,6 +31,6 @@ pub use paper::{
 };
 pub use paper_table::{rounds_table, tuned_table};
 pub use practical::{Conditions, LOWERED_KI_FRACTION, Observed, Practical, practical};
-pub use robot_source::{LoadedRobot, RobotSource};
+pub use robot_source::{AUTO_DRIVES, LoadedRobot, RobotSource};
 pub use start::start_on_trajectory;
 pub use table::{significant, vector};

@@ -85,12 +85,20 @@ struct Entry {
     torque_limit: Option<f64>,
 }
 
+/// The joint names a drive file has tables for.
+pub fn drive_file_joints(text: &str) -> Result<Vec<String>, DriveFileError> {
+    Ok(entries(text)?.into_keys().collect())
+}
+
+fn entries(text: &str) -> Result<BTreeMap<String, Entry>, DriveFileError> {
+    toml::from_str(text).map_err(|e| DriveFileError::Malformed(e.to_string()))
+}
+
 impl Robot {
     /// Sets every chain joint's drive train from the drive file `text`. Joints the
     /// chain locks (off-chain, carried as payload) may have entries; they are ignored.
     pub fn apply_drive_file(&mut self, text: &str) -> Result<(), DriveFileError> {
-        let entries: BTreeMap<String, Entry> =
-            toml::from_str(text).map_err(|e| DriveFileError::Malformed(e.to_string()))?;
+        let entries = entries(text)?;
         let chain: Vec<String> = self.joints.iter().map(|j| j.name.clone()).collect();
         if let Some(joint) = entries
             .keys()

@@ -6,6 +6,7 @@ mod drive_file;
 mod drive_train;
 mod error;
 mod inertial_check;
+mod shipped_drives;
 mod transmissions;
 mod urdf;
 mod urdf_elements;
@@ -13,6 +14,7 @@ mod urdf_elements;
 pub use drive_file::{DriveFileError, drive_file_beside};
 pub use drive_train::{DEFAULT_COULOMB_WIDTH, DriveTrain, UrdfDrive};
 pub use error::{LoadError, ModelError};
+pub use shipped_drives::{DriveFileChoice, SHIPPED_DRIVE_FILES, ShippedDriveFile};
 
 use crate::spatial::{Inertia, Motion, Transform, Turn, skew};
 use nalgebra::{Matrix3, Vector3};

@@ -15,6 +15,29 @@ pub fn repo_path(relative: &str) -> String {
     format!("{}/{relative}", env!("CARGO_MANIFEST_DIR"))
 }
 
+/// A file of example-robot-data's robots, from the Python environment `scripts/setup`
+/// makes (`.venv/lib/python3.*/site-packages/cmeel.prefix/share/example-robot-data/robots`).
+pub fn example_robot_data(relative: &str) -> std::path::PathBuf {
+    let lib = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(".venv/lib");
+    let robots = std::fs::read_dir(&lib)
+        .into_iter()
+        .flatten()
+        .flatten()
+        .map(|python| {
+            python
+                .path()
+                .join("site-packages/cmeel.prefix/share/example-robot-data/robots")
+        })
+        .find(|robots| robots.is_dir())
+        .unwrap_or_else(|| {
+            panic!(
+                "example-robot-data not found under {}: run scripts/setup python requirements.txt",
+                lib.display()
+            )
+        });
+    robots.join(relative)
+}
+
 /// Every robot the identities are checked on, with a name for messages; the PUMA 560
 /// with its drive trains (armature on M's diagonal).
 pub fn robots() -> Vec<(&'static str, Robot)> {
