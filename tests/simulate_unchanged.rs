@@ -3,6 +3,9 @@
 //! code's structure changes no number a user sees. Their loops allocate nothing, even when
 //! what reports the progress does.
 
+mod common;
+
+use common::library_of_this_build;
 use robofmu::design::{ExportPlan, ExportRequest, RobotSource};
 use robofmu::kinematics::TaskSpace;
 use robofmu::master::allocation_count::CountingAllocator;
@@ -10,8 +13,7 @@ use robofmu::master::{Request, Scheme, simulate};
 use robofmu::package::linux_library;
 use robofmu::progress::Progress;
 use serde_json::Value;
-use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::path::Path;
 
 #[global_allocator]
 static ALLOCATOR: CountingAllocator = CountingAllocator;
@@ -32,28 +34,6 @@ impl Progress for AllocatingProgress {
     }
 }
 const DIGITS: f64 = 1e-12;
-
-/// librobofmu.so of this code, built with this test's profile: `cargo test` builds the
-/// library only as the rlib the tests link.
-fn library_of_this_build() -> PathBuf {
-    let profile_dir = std::env::current_exe()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .to_owned();
-    let mut build = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-    build
-        .args(["build", "--lib"])
-        .current_dir(env!("CARGO_MANIFEST_DIR"));
-    if !cfg!(debug_assertions) {
-        build.arg("--release");
-    }
-    let status = build.status().unwrap();
-    assert!(status.success(), "cargo build --lib failed");
-    profile_dir.join("librobofmu.so")
-}
 
 fn export(urdf: Option<&str>, task: TaskSpace, library: &Path, out: &Path) -> String {
     let source = RobotSource {

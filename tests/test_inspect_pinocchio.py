@@ -19,6 +19,7 @@ import pytest
 from conftest import ERD_ROBOTS_DIR, ROBOTS_DIR
 from robofmu_scripts.reference import pinocchio_configuration, rpy_rate_map, single_leaf_link, system_drive_trains
 
+TESTS_DATA_DIR = Path(__file__).resolve().parent / "data"
 RELATIVE_TOLERANCE = 1e-9
 STATES_PER_ROBOT = 20
 SEED = 20250601
@@ -59,7 +60,15 @@ ERD_ROBOTS = {
     ),
     "erd_xarm7": RobotCase("erd_xarm7", ERD_ROBOTS_DIR / "xarm_description/urdf/xarm7.urdf", "link_eef"),
 }
-ROBOT_CASES = list(SHIPPED_ROBOTS.values()) + list(ERD_ROBOTS.values())
+# Inertials Pinocchio loads as they are: TIAGo's antennas, fixed to the base, have a negative
+# principal moment; the test arm also has a mount fixed to the base that breaks the triangle
+# inequality and a forearm moment of -1e-12 kg m^2. robofmu ignores the first (no chain joint
+# carries them) and mends the last.
+VENDOR_INERTIALS = {
+    "erd_tiago": RobotCase("erd_tiago", ERD_ROBOTS_DIR / "tiago_description/robots/tiago.urdf", "arm_tool_link"),
+    "vendor_inertials": RobotCase("vendor_inertials", TESTS_DATA_DIR / "vendor_inertials.urdf", "tcp"),
+}
+ROBOT_CASES = list(SHIPPED_ROBOTS.values()) + list(ERD_ROBOTS.values()) + list(VENDOR_INERTIALS.values())
 
 
 # --- Pinocchio side -------------------------------------------------------------------

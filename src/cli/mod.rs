@@ -36,7 +36,8 @@ pub struct RobotArgs {
 }
 
 impl RobotArgs {
-    /// Loads the robot, saying on stderr what the user should know about its chain.
+    /// Loads the robot, saying on stderr what the user should know about its chain and
+    /// what the loader mended or ignored in its URDF.
     pub fn load(&self) -> Result<LoadedRobot, String> {
         let loaded = RobotSource {
             urdf: self.robot.clone(),
@@ -46,6 +47,13 @@ impl RobotArgs {
         .load()?;
         if let Some(note) = &loaded.note {
             eprintln!("robofmu: note: {note}");
+        }
+        let urdf = match &self.robot {
+            Some(path) => path.display().to_string(),
+            None => "embedded PUMA 560".into(),
+        };
+        for warning in &loaded.robot.warnings {
+            eprintln!("robofmu: warning: {urdf}: {warning}");
         }
         Ok(loaded)
     }

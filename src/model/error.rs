@@ -3,7 +3,7 @@ use std::path::PathBuf;
 use thiserror::Error;
 
 /// What is wrong with a robot description, naming the element at fault.
-#[derive(Debug, Error, PartialEq)]
+#[derive(Clone, Debug, Error, PartialEq)]
 pub enum ModelError {
     #[error("malformed URDF: {0}")]
     Malformed(String),

@@ -1,16 +1,20 @@
 //! Physical consistency of a URDF `<inertial>`: finite numbers, non-negative mass,
-//! and a rotational inertia whose principal moments are >= 0 and satisfy the
-//! triangle inequality (each moment <= the sum of the other two).
+//! and a rotational inertia whose principal moments are physical (see
+//! [`physical_tensor`]).
 
-use super::ModelError;
+use super::principal_moments::physical_tensor;
+use super::{ModelError, ModelWarning};
 use nalgebra::Matrix3;
 
-/// Relative slack for moments printed with finite precision.
-const RELATIVE_TOLERANCE: f64 = 1e-9;
 /// Masses and moments beyond this overflow the products of the dynamics.
 const LARGEST_INERTIAL: f64 = 1e100;
 
-pub(super) fn check_inertial(link: &str, inertial: &urdf_rs::Inertial) -> Result<(), ModelError> {
+/// The rotational inertia (in the inertial frame) the dynamics uses for `link`, with the
+/// warning that says how it was mended when it was.
+pub(super) fn check_inertial(
+    link: &str,
+    inertial: &urdf_rs::Inertial,
+) -> Result<(Matrix3<f64>, Option<ModelWarning>), ModelError> {
     let i = &inertial.inertia;
     let numbers = [
         ("mass", inertial.mass.value),
@@ -49,29 +53,7 @@ pub(super) fn check_inertial(link: &str, inertial: &urdf_rs::Inertial) -> Result
         });
     }
     let tensor = Matrix3::new(i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz);
-    // Scaled to entries of at most 1, so that neither the eigenvalues nor the slack
-    // overflow for entries near f64::MAX.
-    let scale = tensor.amax();
-    let unit = if scale > 0.0 { tensor / scale } else { tensor };
-    let mut scaled: [f64; 3] = unit.symmetric_eigenvalues().into();
-    scaled.sort_by(f64::total_cmp);
-    let moments = scaled.map(|m| if scale > 0.0 { m * scale } else { m });
-    let moments_scaled = scaled;
-    let slack = RELATIVE_TOLERANCE * moments_scaled.iter().map(|m| m.abs()).sum::<f64>();
-    if moments_scaled[0] < -slack {
-        return Err(ModelError::InertiaNotPositive {
-            link: link.into(),
-            moments,
-        });
-    }
-    // Sorted, so the largest moment against the two others is the binding case.
-    if moments_scaled[2] > moments_scaled[0] + moments_scaled[1] + slack {
-        return Err(ModelError::InertiaTriangle {
-            link: link.into(),
-            moments,
-        });
-    }
-    Ok(())
+    physical_tensor(link, &tensor)
 }
 
 pub(super) fn check_finite(element: impl FnOnce() -> String, value: f64) -> Result<(), ModelError> {

@@ -6,13 +6,16 @@ mod drive_file;
 mod drive_train;
 mod error;
 mod inertial_check;
+mod principal_moments;
 mod transmissions;
 mod urdf;
 mod urdf_elements;
+mod warning;
 
 pub use drive_file::{DriveFileError, drive_file_beside};
 pub use drive_train::{DEFAULT_COULOMB_WIDTH, DriveTrain, UrdfDrive};
 pub use error::{LoadError, ModelError};
+pub use warning::ModelWarning;
 
 use crate::spatial::{Inertia, Motion, Transform, Turn, skew};
 use nalgebra::{Matrix3, Vector3};
@@ -242,10 +245,14 @@ pub struct Robot {
     pub tip_placement: Transform,
     /// Every link of the URDF and the body it moves with.
     pub links: Vec<LinkFrame>,
-    /// Movable joints off the chain, locked at 0 and carried as rigid payload.
+    /// Movable joints off the chain, locked at 0; their links are rigid payload of the
+    /// chain joint above them (none for those that stay with the base).
     pub locked_joints: Vec<String>,
     /// Gravity acceleration in the root link frame.
     pub gravity: Vector3<f64>,
+    /// What the loader mended or ignored in the URDF; whoever loads the robot for a user
+    /// says them once (an FMU ignores them: its export said them).
+    pub warnings: Vec<ModelWarning>,
 }
 
 impl Robot {

@@ -1,11 +1,14 @@
 //! URDF -> [`Robot`]: the chain from the root link to the tip link, fixed joints
-//! merged, off-chain movable joints locked at 0 and their subtrees carried as payload.
+//! merged, off-chain movable joints locked at 0 and their subtrees carried as payload of
+//! the chain joint above them; what stays with the base enters no dynamics.
 
 use super::close_names::close_names;
 use super::inertial_check::{check_finite, check_inertial};
 use super::transmissions::mechanical_reductions;
 use super::urdf_elements::UrdfElements;
-use super::{DEFAULT_GRAVITY, Joint, JointKind, JointLimits, LinkFrame, ModelError, Robot, UrdfDrive};
+use super::{
+    DEFAULT_GRAVITY, Joint, JointKind, JointLimits, LinkFrame, ModelError, ModelWarning, Robot, UrdfDrive,
+};
 use crate::spatial::{Inertia, Transform};
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use std::collections::HashMap;
@@ -33,9 +36,6 @@ fn build(
     tip: Option<&str>,
 ) -> Result<Robot, ModelError> {
     let tree = Tree::new(urdf)?;
-    for link in &urdf.links {
-        check_inertial(&link.name, &link.inertial)?;
-    }
     for joint in &urdf.joints {
         check_joint_numbers(joint)?;
     }
@@ -113,12 +113,27 @@ fn build(
         }
     }
 
+    // Only the links a moving chain joint carries enter the dynamics; those that stay with
+    // the base are not refused for their inertial, only named.
     let mut bodies = vec![Inertia::ZERO; chain_index.len()];
     let mut links = Vec::with_capacity(urdf.links.len());
+    let mut warnings = Vec::new();
     for (l, link) in urdf.links.iter().enumerate() {
         let (body, placement) = frames[l].expect("every link is reachable from the root");
-        if let Some(b) = body {
-            bodies[b] += link_inertia(&link.inertial).transformed(&placement);
+        match body {
+            Some(b) => {
+                let (tensor, mended) = check_inertial(&link.name, &link.inertial)?;
+                warnings.extend(mended);
+                bodies[b] += link_inertia(&link.inertial, &tensor).transformed(&placement);
+            }
+            None => {
+                if let Err(reason) = check_inertial(&link.name, &link.inertial) {
+                    warnings.push(ModelWarning::InertialIgnored {
+                        link: link.name.clone(),
+                        reason,
+                    });
+                }
+            }
         }
         links.push(LinkFrame {
             name: link.name.clone(),
@@ -150,6 +165,7 @@ fn build(
         links,
         locked_joints: locked.into_iter().map(|j| urdf.joints[j].name.clone()).collect(),
         gravity: DEFAULT_GRAVITY,
+        warnings,
     })
 }
 
@@ -176,9 +192,9 @@ fn chain_joint(joint: &urdf_rs::Joint, reduction: Option<&f64>, placement: Trans
     Joint::new(joint.name.clone(), kind, axis, placement, limits, urdf_drive)
 }
 
-fn link_inertia(inertial: &urdf_rs::Inertial) -> Inertia {
-    let i = &inertial.inertia;
-    let tensor = Matrix3::new(i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz);
+/// The spatial inertia of a link's `<inertial>` with the rotational inertia `tensor` (the
+/// URDF's, checked and perhaps mended), in the link frame.
+fn link_inertia(inertial: &urdf_rs::Inertial, tensor: &Matrix3<f64>) -> Inertia {
     let [r, p, y] = inertial.origin.rpy.0;
     let rotation = Rotation3::from_euler_angles(r, p, y).into_inner();
     Inertia::from_com(

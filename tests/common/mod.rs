@@ -10,9 +10,33 @@ pub mod fuzz_settings;
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 use robofmu::Robot;
+use std::path::PathBuf;
+use std::process::Command;
 
 pub fn repo_path(relative: &str) -> String {
     format!("{}/{relative}", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// librobofmu.so of this code, built with this test's profile: `cargo test` builds the
+/// library only as the rlib the tests link.
+pub fn library_of_this_build() -> PathBuf {
+    let profile_dir = std::env::current_exe()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .to_owned();
+    let mut build = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+    build
+        .args(["build", "--lib"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"));
+    if !cfg!(debug_assertions) {
+        build.arg("--release");
+    }
+    let status = build.status().unwrap();
+    assert!(status.success(), "cargo build --lib failed");
+    profile_dir.join("librobofmu.so")
 }
 
 /// Every robot the identities are checked on, with a name for messages; the PUMA 560
