@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="puma560_DrivenManipulator" guid="{bcb4a0ae-1e1e-89ba-f11d-1bd620cce7d2}" description="Manipulator with its joint velocity PI drive inside, integrated with the L-stable ROS2 method for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="puma560_DrivenManipulator" guid="{9aed900a-a34b-582a-cdf2-b2c341a6b36f}" description="Manipulator with its joint velocity PI drive inside, integrated with the L-stable ROS2 method for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="puma560_DrivenManipulator" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" />
   <UnitDefinitions>
     <Unit name="N.m">
@@ -375,22 +375,22 @@
       <Real unit="N.m.s/rad" start="54.45717321367662" />
     </ScalarVariable>
     <ScalarVariable name="ki[1]" valueReference="98" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_1" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="64047.50849931463" />
+      <Real unit="N.m/rad" start="329294.06565792864" />
     </ScalarVariable>
     <ScalarVariable name="ki[2]" valueReference="99" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_2" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="74722.99296898101" />
+      <Real unit="N.m/rad" start="386111.3561845255" />
     </ScalarVariable>
     <ScalarVariable name="ki[3]" valueReference="100" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_3" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="14591.324861627203" />
+      <Real unit="N.m/rad" start="76914.77948208756" />
     </ScalarVariable>
     <ScalarVariable name="ki[4]" valueReference="101" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_4" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="2984.689198863389" />
+      <Real unit="N.m/rad" start="15445.508949869987" />
     </ScalarVariable>
     <ScalarVariable name="ki[5]" valueReference="102" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_5" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="2657.407773826349" />
+      <Real unit="N.m/rad" start="13795.033709425634" />
     </ScalarVariable>
     <ScalarVariable name="ki[6]" valueReference="103" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_6" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="3002.9318940381013" />
+      <Real unit="N.m/rad" start="15399.624714470985" />
     </ScalarVariable>
     <ScalarVariable name="gamma[1]" valueReference="104" description="high-gain part gamma (&gt;= 0), added to kp and alpha kp, joint_1" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m.s/rad" start="0" />
@@ -414,19 +414,19 @@
       <Real unit="rad" start="0" />
     </ScalarVariable>
     <ScalarVariable name="xi0[2]" valueReference="111" description="initial integral state (g(q0) / Ki holds the arm against gravity), joint_2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.00044244396242783653" />
+      <Real unit="rad" start="0.00008562487625425696" />
     </ScalarVariable>
     <ScalarVariable name="xi0[3]" valueReference="112" description="initial integral state (g(q0) / Ki holds the arm against gravity), joint_3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0005399621024259933" />
+      <Real unit="rad" start="0.00010243496116763554" />
     </ScalarVariable>
     <ScalarVariable name="xi0[4]" valueReference="113" description="initial integral state (g(q0) / Ki holds the arm against gravity), joint_4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="-0.0000011698521769333206" />
+      <Real unit="rad" start="-0.00000022606216267085812" />
     </ScalarVariable>
     <ScalarVariable name="xi0[5]" valueReference="114" description="initial integral state (g(q0) / Ki holds the arm against gravity), joint_5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.000002462701013548151" />
+      <Real unit="rad" start="0.00000047440266953036434" />
     </ScalarVariable>
     <ScalarVariable name="xi0[6]" valueReference="115" description="initial integral state (g(q0) / Ki holds the arm against gravity), joint_6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="-0.000000000000000000002310706385876891" />
+      <Real unit="rad" start="-0.0000000000000000000004505885067047621" />
     </ScalarVariable>
     <ScalarVariable name="tolerance" valueReference="116" description="local error tolerance of an internal ROS2 step, relative to 1 + |y| (0: fixed steps of max_step)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0001" />

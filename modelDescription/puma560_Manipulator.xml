@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="puma560_Manipulator" guid="{c1fbc8c2-45f0-a07e-5043-d91b7f65b8c4}" description="Manipulator with drive trains (M(q) + diag(armature)) qdd + C(q, qd) qd + g(q) + tau_f(qd) = tau for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="puma560_Manipulator" guid="{cffcee8b-2fad-5a1e-818f-29305bc252c3}" description="Manipulator with drive trains (M(q) + diag(armature)) qdd + C(q, qd) qd + g(q) + tau_f(qd) = tau for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="puma560_Manipulator" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" />
   <UnitDefinitions>
     <Unit name="N.m">
@@ -298,6 +298,12 @@
     </ScalarVariable>
     <ScalarVariable name="outside_limits[6]" valueReference="12" description="joint is beyond its URDF position limits" causality="local" variability="discrete" initial="calculated">
       <Boolean />
+    </ScalarVariable>
+    <ScalarVariable name="tolerance" valueReference="74" description="local error tolerance of an internal ROS2 step, taken where the friction is too stiff for RK4 at max_step, relative to 1 + |y| (0: fixed steps of max_step)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.00001" />
+    </ScalarVariable>
+    <ScalarVariable name="next_substep" valueReference="75" description="the internal step the next communication step starts with" causality="local" variability="continuous" initial="calculated">
+      <Real unit="s" />
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="puma560_PiDrive" guid="{5aac0d21-146c-32ad-3df2-6948811cc90e}" description="Joint velocity PI drive: tau = (kp + gamma) v~ + (ki + alpha gamma) xi, alpha = ki/kp for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="puma560_PiDrive" guid="{0cbf0462-4272-fc49-f135-13b3f0d791a9}" description="Joint velocity PI drive: tau = (kp + gamma) v~ + (ki + alpha gamma) xi, alpha = ki/kp for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="puma560_PiDrive" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" />
   <UnitDefinitions>
     <Unit name="N.m">
@@ -135,22 +135,22 @@
       <Real unit="N.m.s/rad" start="54.45717321367662" />
     </ScalarVariable>
     <ScalarVariable name="ki[1]" valueReference="36" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_1" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="64047.50849931463" />
+      <Real unit="N.m/rad" start="329294.06565792864" />
     </ScalarVariable>
     <ScalarVariable name="ki[2]" valueReference="37" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_2" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="74722.99296898101" />
+      <Real unit="N.m/rad" start="386111.3561845255" />
     </ScalarVariable>
     <ScalarVariable name="ki[3]" valueReference="38" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_3" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="14591.324861627203" />
+      <Real unit="N.m/rad" start="76914.77948208756" />
     </ScalarVariable>
     <ScalarVariable name="ki[4]" valueReference="39" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_4" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="2984.689198863389" />
+      <Real unit="N.m/rad" start="15445.508949869987" />
     </ScalarVariable>
     <ScalarVariable name="ki[5]" valueReference="40" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_5" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="2657.407773826349" />
+      <Real unit="N.m/rad" start="13795.033709425634" />
     </ScalarVariable>
     <ScalarVariable name="ki[6]" valueReference="41" description="integral velocity gain ki (&gt;= 0); alpha = ki / kp, joint_6" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="3002.9318940381013" />
+      <Real unit="N.m/rad" start="15399.624714470985" />
     </ScalarVariable>
     <ScalarVariable name="gamma[1]" valueReference="42" description="high-gain part gamma (&gt;= 0), added to kp and alpha kp, joint_1" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m.s/rad" start="0" />
@@ -174,19 +174,19 @@
       <Real unit="rad" start="0" />
     </ScalarVariable>
     <ScalarVariable name="xi0[2]" valueReference="49" description="initial integral state (g(q0) / Ki holds the arm against gravity), joint_2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.00044244396242783653" />
+      <Real unit="rad" start="0.00008562487625425696" />
     </ScalarVariable>
     <ScalarVariable name="xi0[3]" valueReference="50" description="initial integral state (g(q0) / Ki holds the arm against gravity), joint_3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0005399621024259933" />
+      <Real unit="rad" start="0.00010243496116763554" />
     </ScalarVariable>
     <ScalarVariable name="xi0[4]" valueReference="51" description="initial integral state (g(q0) / Ki holds the arm against gravity), joint_4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="-0.0000011698521769333206" />
+      <Real unit="rad" start="-0.00000022606216267085812" />
     </ScalarVariable>
     <ScalarVariable name="xi0[5]" valueReference="52" description="initial integral state (g(q0) / Ki holds the arm against gravity), joint_5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.000002462701013548151" />
+      <Real unit="rad" start="0.00000047440266953036434" />
     </ScalarVariable>
     <ScalarVariable name="xi0[6]" valueReference="53" description="initial integral state (g(q0) / Ki holds the arm against gravity), joint_6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="-0.000000000000000000002310706385876891" />
+      <Real unit="rad" start="-0.0000000000000000000004505885067047621" />
     </ScalarVariable>
     <ScalarVariable name="limit_torque" valueReference="0" description="clip tau to +-tau_max with anti-windup" causality="parameter" variability="tunable" initial="exact">
       <Boolean start="false" />

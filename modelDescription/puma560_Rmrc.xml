@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="puma560_Rmrc" guid="{f49b901f-1125-26bf-1637-c0be8335c371}" description="Resolved motion rate controller: vd = J(q)^+ (xd_dot + K (xd - x)) + (I - J^+ J) k0 (q_rest - q) for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="puma560_Rmrc" guid="{e95a321d-bd91-d9fe-85a2-a9cb65841c66}" description="Resolved motion rate controller: vd = J(q)^+ (xd_dot + K (xd - x)) + (I - J^+ J) k0 (q_rest - q) for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="puma560_Rmrc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" />
   <UnitDefinitions>
     <Unit name="1/s">

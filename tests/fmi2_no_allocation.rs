@@ -21,8 +21,12 @@ fn do_step_and_value_access_do_not_allocate() {
     let robot = Robot::default_robot();
     let n = robot.dof();
     let q = [0.1, 0.6, -2.0, 0.3, 0.5, -0.2];
-    for unit in UnitKind::ALL {
-        let fmu = Unpacked::export(&robot, text, unit, TaskSpace::Pose, "alloc");
+    // A wrist damper too stiff for RK4 at 1 ms: the Manipulator takes its ROS2 steps.
+    let mut stiff = robot.clone();
+    stiff.joints[5].drive.viscous = 1e3;
+    let units = UnitKind::ALL.iter().map(|&unit| (unit, &robot));
+    for (unit, robot) in units.chain([(UnitKind::Manipulator, &stiff)]) {
+        let fmu = Unpacked::export(robot, text, unit, TaskSpace::Pose, "alloc");
         let slave = fmu.instantiate(&format!("alloc-{unit}"));
         slave.initialize(0.0);
         let (inputs, values, outputs) = hot_path(&fmu, unit, n, 6, &q);

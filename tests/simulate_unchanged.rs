@@ -1,7 +1,8 @@
 //! The shipped robots' exported systems, run by the library's master, give the summaries
 //! recorded in tests/data/simulate_summaries.json to 12 significant digits: a change of the
 //! code's structure changes no number a user sees. Their loops allocate nothing, even when
-//! what reports the progress does.
+//! what reports the progress does. A change meant to change them is recorded with
+//! ROBOFMU_BLESS=1.
 
 mod common;
 
@@ -55,6 +56,18 @@ fn export(urdf: Option<&str>, task: TaskSpace, library: &Path, out: &Path) -> St
     plan.name
 }
 
+/// `recorded` with the values `actual` has at its keys.
+fn refreshed(recorded: &Value, actual: &Value) -> Value {
+    match (recorded, actual) {
+        (Value::Object(r), Value::Object(a)) => Value::Object(
+            r.iter()
+                .map(|(key, value)| (key.clone(), refreshed(value, &a[key])))
+                .collect(),
+        ),
+        _ => actual.clone(),
+    }
+}
+
 /// Every number of `expected` within 12 digits in `actual`, everything else equal.
 fn assert_close(expected: &Value, actual: &Value, at: &str) {
     match (expected, actual) {
@@ -83,13 +96,9 @@ fn assert_close(expected: &Value, actual: &Value, at: &str) {
 
 #[test]
 fn the_shipped_systems_run_as_recorded() {
-    let recorded: Value = serde_json::from_str(
-        &std::fs::read_to_string(
-            Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/simulate_summaries.json"),
-        )
-        .unwrap(),
-    )
-    .unwrap();
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/simulate_summaries.json");
+    let mut recorded: Value = serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+    let bless = std::env::var_os("ROBOFMU_BLESS").is_some();
     let library = library_of_this_build();
     let folder = tempfile::tempdir().unwrap();
     let out = folder.path();
@@ -116,12 +125,20 @@ fn the_shipped_systems_run_as_recorded() {
                 settings: &[],
                 record_every: None,
                 settle: None,
+                strict: false,
             };
             let mut progress = AllocatingProgress::default();
             let report = simulate(&request, &mut progress).unwrap();
+            if bless {
+                recorded[&key] = refreshed(&recorded[&key], &report.to_json());
+            }
             assert_close(&recorded[&key], &report.to_json(), &key);
             assert!(!progress.0.is_empty(), "{key}: no progress reported");
             assert_eq!(report.statistics.allocations, 0, "{key}: the loop allocated");
         }
+    }
+    if bless {
+        let text = serde_json::to_string_pretty(&recorded).unwrap();
+        std::fs::write(&file, text + "\n").unwrap();
     }
 }

@@ -26,11 +26,6 @@ from conftest import ERD_ARMS, simulate
 from robofmu_scripts import fmpy_master, reference
 
 ROBOTS = {"cicese_2dof": "planar-xz", "puma560": "pose", "ur5": "pose"} | {arm: "pose" for arm in ERD_ARMS}
-# These URDFs carry Gazebo's joint damping and friction (xArm7: 2-10 N m s/rad and 1 N m on wrist
-# inertias of 1e-4 kg m^2): a plant that stiff against the default drive tracks the circle only to
-# about 1 mm and 50-90 mrad. Here they run as rigid arms (--drives none);
-# test_urdf_friction_is_in_the_loop runs them as their URDFs describe them.
-RIGID_ARMS = {"xarm7", "z1"}
 # The default circle's radius (m) grows over the first turn (4 s); the tracking is judged after it.
 RAMP = 4.0
 # Past the ramp the tip stays this close to the 5 cm circle: 5 % of the radius, and in orientation
@@ -69,13 +64,9 @@ def system_kind(request):
     return request.param
 
 
-def export_options(robot):
-    return ("--drives", "none") if robot in RIGID_ARMS else ()
-
-
 @pytest.fixture(scope="module")
 def system(exported, robot, system_kind):
-    return exported(robot, ROBOTS[robot], export_options(robot)).systems[system_kind]
+    return exported(robot, ROBOTS[robot]).systems[system_kind]
 
 
 def test_ssd_validates_against_the_ssp_schemas(system):
@@ -89,7 +80,7 @@ def test_ssd_validates_against_the_ssp_schemas(system):
 
 def test_units_agree_on_the_start_state(exported, robot, open_fmu, extracted_fmu):
     """q0 inside the joint limits, Rmrc's q start value = q0, and Rmrc's x(q0) = the trajectory's x0."""
-    fmus = exported(robot, ROBOTS[robot], export_options(robot)).fmus
+    fmus = exported(robot, ROBOTS[robot]).fmus
     plant = open_fmu(extracted_fmu(fmus["Manipulator"]))
     driven = open_fmu(extracted_fmu(fmus["DrivenManipulator"]))
     rmrc = open_fmu(extracted_fmu(fmus["Rmrc"]))
@@ -214,9 +205,8 @@ def errors_against_the_reference(robofmu, system, loop, stop, tmp_path):
 @pytest.mark.parametrize("robot, kinds", [("z1", ["System", "DrivenSystem"]), ("xarm7", ["DrivenSystem"])])
 def test_urdf_friction_is_in_the_loop(robofmu, exported, robot, kinds, tmp_path):
     """An arm whose URDF gives <dynamics damping friction> and no drive file: the plant carries that
-    friction (the Manipulator's RK4 on the short substeps it needs for it), both plants give the
-    same loop (the DrivenManipulator takes the friction implicitly) and the circle is tracked
-    to within 5 mm, where the same arm without friction tracks to 1 mm."""
+    friction (both plants take it implicitly, in their ROS2 steps), both plants give the same loop
+    and the circle is tracked to within 5 mm."""
     export = exported(robot, "pose")
     loops = {}
     for kind in kinds:
@@ -230,7 +220,7 @@ def test_urdf_friction_is_in_the_loop(robofmu, exported, robot, kinds, tmp_path)
         position = np.linalg.norm(loops[kind][settled, :3], axis=1)
         assert position.max() < 5e-3, f"{robot} {kind}: max position error after the ramp {position.max():.3e} m"
     if len(loops) == 2:
-        # ROS2 (second order, 0.1 ms) against RK4 on the short substeps: 1 % of the errors themselves.
+        # The two plants integrate the same friction with their own error-controlled steps.
         np.testing.assert_allclose(loops["System"], loops["DrivenSystem"], rtol=0, atol=3e-4)
     viscous = open_parameter(export.systems[kinds[0]], "viscous[1]")
     assert viscous > 0, f"{robot}: the plant has no URDF damping"

@@ -38,7 +38,7 @@ Study file:
     "Manipulator.payload_com[3]" = {normal = [0.05, 0.01]}
     "Manipulator.viscous[*]" = {lognormal = [0.0, 0.2]}    # mean and sigma of the log
 
-Metrics per run: diverged (and the reason: the failing call and the FMU's last error line), max
+Metrics per run: diverged (and the reason: the failing call and the FMU's last error line, and the master's warning when the drive gains are past the step limit), max
 and ultimate |z| (z = (x~, xi, v~)), max, ultimate and final task position (and orientation)
 error, peak drive torque (largest over the joints, and per joint), the guarantee's sigma and c
 when the system or design has one (they hold for the design's own gains), c_certified with a
@@ -253,9 +253,11 @@ def metrics(summary):
     guarantee = tracking.get("guarantee") or {}
     torque = tracking.get("torque_peak") or []
     failure = summary.get("failure")
+    # The failing call, and what the master warned about the start (drive gains past the step limit).
+    reasons = ([] if failure is None else [failure_reason(failure)]) + summary.get("start_warnings", [])
     return {
         "diverged": failure is not None,
-        "reason": None if failure is None else failure_reason(failure),
+        "reason": "; ".join(reasons) or None,
         "max_z": number(z, "max"),
         "ultimate_z": number(z, "max_settled"),
         "max_position_error": number(position, "max"),

@@ -162,7 +162,7 @@ fn describe_loop(robot: &Robot, plan: &ExportPlan) -> String {
     if substep < 1e-3 {
         let _ = writeln!(
             out,
-            "  note: the friction is stiff against the joints' inertia (lambda_max(M^-1 D_f) = {:.3e} 1/s at q0): the Manipulator's RK4 takes substeps of at most {substep:.2e} s, {} per 1 ms; the DrivenManipulator takes the friction implicitly and needs none",
+            "  note: the friction is stiff against the joints' inertia (lambda_max(M^-1 D_f) = {:.3e} 1/s at q0): RK4 would need {} substeps per 1 ms, so the Manipulator takes it implicitly (error-controlled ROS2 steps with the friction's damping in W, as the DrivenManipulator does): both systems run at a similar cost",
             RK4_FRICTION_MARGIN / substep,
             (1e-3 / substep).ceil()
         );

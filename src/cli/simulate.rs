@@ -58,6 +58,9 @@ pub struct SimulateArgs {
     /// Print the summary as one JSON object.
     #[arg(long)]
     json: bool,
+    /// Refuse to run when the drive gains (after --set and --params) put a robofmu PiDrive + Manipulator pair past its co-simulation step limit at this step and master; without it, that is a warning naming the joint. Gains set without xi0 always get xi0 = (old Ki xi0) / new Ki, so that the integral starts with the torque the system's files gave it (g(q0) in an export)
+    #[arg(long)]
+    strict: bool,
 }
 
 pub fn run(args: &SimulateArgs) -> ExitCode {
@@ -84,13 +87,14 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
         settings: &args.set,
         record_every: (args.csv.is_some() || args.plot.is_some()).then_some(args.record_every),
         settle: args.settle,
+        strict: args.strict,
     };
     let report = with_progress(|progress| simulate(&request, progress));
     let report = match report {
         Ok(report) => report,
         Err(message) => return fail(message, 1),
     };
-    for message in &report.broken_loops {
+    for message in report.broken_loops.iter().chain(&report.warnings) {
         eprintln!("robofmu: warning: {message}");
     }
     let mut failed = false;

@@ -258,6 +258,7 @@ impl Practical {
             settings: &[],
             record_every: None,
             settle: None,
+            strict: false,
         };
         let report = master::simulate(&request, &mut Silent)?;
         let tracking = report

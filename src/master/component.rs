@@ -128,6 +128,8 @@ pub type CallResult = Result<Fmi2Res, CallError>;
 pub struct Component {
     pub name: String,
     pub model: Model,
+    /// Where the FMU is extracted.
+    pub directory: std::path::PathBuf,
     // Declared before the import so that the instance is freed before the
     // extracted FMU is deleted.
     instance: InstanceCS,
@@ -175,6 +177,7 @@ impl Component {
         Ok(Component {
             name: name.to_owned(),
             model,
+            directory,
             instance,
             _import: import,
         })

@@ -5,6 +5,7 @@
 
 pub mod allocation_count;
 mod component;
+mod drive_check;
 mod exchange;
 mod log_capture;
 mod parameters;
@@ -44,6 +45,8 @@ pub struct Request<'a> {
     pub record_every: Option<usize>,
     /// The time from which the settled metrics are taken (None: the last quarter).
     pub settle: Option<f64>,
+    /// Refuse to run drive gains past the separate pair's step limit (else a warning).
+    pub strict: bool,
 }
 
 pub struct Report {
@@ -63,6 +66,8 @@ pub struct Report {
     pub failure: Option<Failure>,
     /// A bound guarantee was not checked: `--set` changed the values it was made for.
     pub guarantee_set_aside: bool,
+    /// What the user should know about the values the run started with.
+    pub warnings: Vec<String>,
 }
 
 /// Whether a `COMPONENT.VARIABLE=VALUE` setting changes what a guarantee was made for:
@@ -132,12 +137,15 @@ pub fn simulate(request: &Request, progress: &mut dyn Progress) -> Result<Report
     let wiring = wiring::wire(&system.description, &system.components)?;
     let components = &mut system.components;
     let mut assignments = parameters::from_parameter_files(components, &system.parameters)?;
+    let overrides = assignments.len();
     if let Some(design) = request.design {
         assignments.extend(parameters::from_design(components, design)?);
     }
     for setting in request.settings {
         assignments.push(parameters::from_setting(components, setting)?);
     }
+    let integral_starts = drive_check::integral_starts(components, &assignments, overrides);
+    assignments.extend(integral_starts);
     parameters::apply(components, &assignments)?;
     for c in components.iter_mut() {
         let name = c.name.clone();
@@ -163,6 +171,15 @@ pub fn simulate(request: &Request, progress: &mut dyn Progress) -> Result<Report
         })?;
     }
 
+    let mut warnings = Vec::new();
+    match drive_check::step_limit_violation(components, step, request.scheme) {
+        Ok(None) => {}
+        Ok(Some(violation)) if request.strict => return Err(format!("{violation} (--strict)")),
+        Ok(Some(violation)) => warnings.push(violation),
+        Err(why) => warnings.push(format!(
+            "the step limit of the drive gains was not checked: {why}"
+        )),
+    }
     let closed_loop = system.description.closed_loop.as_ref();
     let extras = extra_variables(closed_loop, components)?;
     let mut exchange = Exchange::new(
@@ -247,6 +264,7 @@ pub fn simulate(request: &Request, progress: &mut dyn Progress) -> Result<Report
         plot_columns,
         failure,
         guarantee_set_aside,
+        warnings,
     })
 }
 

@@ -57,6 +57,7 @@ impl Report {
             })).collect::<Vec<_>>(),
             "tracking": self.tracking.as_ref().map(tracking_json),
             "guarantee_set_aside": self.guarantee_set_aside,
+            "start_warnings": self.warnings,
             "failure": self.failure.as_ref().map(|f| json!({
                 "component": f.component, "call": f.call, "time": f.time, "what": f.what, "log": f.log,
             })),

@@ -1,0 +1,171 @@
+//! What a change of robofmu's drive gains (`--set`, `--params`) must not do silently:
+//! leave the integral's start value xi0 of the old gains, which then kicks the arm
+//! (the old Ki xi0 held it against gravity), or put the separate PiDrive + Manipulator
+//! pair past its co-simulation step limit.
+
+use super::Scheme;
+use super::component::{Component, ValueType};
+use super::parameters::Assignment;
+use crate::contract::{CheckedResources, Start, URDF_FILE, UnitKind, pi_totals};
+use crate::defaults::StepLimits;
+use crate::workspace::Workspace;
+
+/// The last value `assignments` give `name` of component c.
+fn value(components: &[Component], assignments: &[Assignment], c: usize, name: &str) -> Option<f64> {
+    let k = components[c].model.index(name)?;
+    assignments
+        .iter()
+        .rev()
+        .find(|a| a.component == c && a.variable == k)
+        .and_then(|a| match a.value {
+            Start::Real(x) => Some(x),
+            Start::Integer(k) => Some(k as f64),
+            Start::Boolean(_) => None,
+        })
+}
+
+fn is_unit(component: &Component, kinds: &[UnitKind]) -> bool {
+    component
+        .model
+        .settings
+        .as_ref()
+        .is_some_and(|s| kinds.contains(&s.unit))
+}
+
+/// For every joint of a robofmu drive whose gains the overrides (`assignments[first..]`)
+/// change but whose xi0 they do not set: xi0 such that Ki xi0, the torque the integral
+/// starts with (g(q0) in an export), is what the system's own files gave.
+pub fn integral_starts(
+    components: &[Component],
+    assignments: &[Assignment],
+    first: usize,
+) -> Vec<Assignment> {
+    let mut out = Vec::new();
+    for (c, component) in components.iter().enumerate() {
+        if !is_unit(component, &[UnitKind::PiDrive, UnitKind::DrivenManipulator]) {
+            continue;
+        }
+        for i in 1.. {
+            let name = |base: &str| format!("{base}[{i}]");
+            let Some(xi0) = component.model.index(&name("xi0")) else {
+                break;
+            };
+            let set_by_overrides = |base: &str| {
+                let k = component.model.index(&name(base));
+                assignments[first..]
+                    .iter()
+                    .any(|a| a.component == c && Some(a.variable) == k)
+            };
+            if set_by_overrides("xi0") || !["kp", "ki", "gamma"].iter().any(|b| set_by_overrides(b)) {
+                continue;
+            }
+            let gains = |list: &[Assignment]| {
+                let get = |base: &str| value(components, list, c, &name(base));
+                Some((get("kp")?, get("ki")?, get("gamma")?))
+            };
+            let (Some(old), Some(new), Some(start)) = (
+                gains(&assignments[..first]),
+                gains(assignments),
+                value(components, &assignments[..first], c, &name("xi0")),
+            ) else {
+                continue;
+            };
+            let ki_old = pi_totals(old.0, old.1, old.2).1;
+            let ki_new = pi_totals(new.0, new.1, new.2).1;
+            if ki_new > 0.0 && ki_new.is_finite() {
+                out.push(Assignment {
+                    component: c,
+                    variable: xi0,
+                    value: Start::Real(start * ki_old / ki_new),
+                    source: format!(
+                        "the start of '{}.{}' for its new gains (Ki xi0 kept)",
+                        component.name,
+                        name("xi0")
+                    ),
+                });
+            }
+        }
+    }
+    out
+}
+
+/// Reads the n Reals `base[1..n]` of component c.
+fn reals(component: &mut Component, base: &str, n: usize) -> Result<Vec<f64>, String> {
+    let vrs: Vec<u32> = (1..=n)
+        .map(|i| {
+            let k = component
+                .model
+                .index(&format!("{base}[{i}]"))
+                .ok_or_else(|| format!("component '{}' has no {base}[{i}]", component.name))?;
+            let variable = &component.model.variables[k];
+            (variable.value_type == ValueType::Real)
+                .then_some(variable.vr)
+                .ok_or_else(|| format!("'{}.{base}[{i}]' is not a Real", component.name))
+        })
+        .collect::<Result<_, _>>()?;
+    let mut values = vec![0.0; n];
+    component
+        .get_real(&vrs, &mut values)
+        .map_err(|e| format!("component '{}': {} failed", component.name, e.call))?;
+    Ok(values)
+}
+
+/// After initialization: whether a system's robofmu PiDrive and Manipulator, with the
+/// values they now hold, are inside the step limit of `scheme` at `step` at q0; if not,
+/// the message that says so and names the joint whose own loop is fastest.
+pub fn step_limit_violation(
+    components: &mut [Component],
+    step: f64,
+    scheme: Scheme,
+) -> Result<Option<String>, String> {
+    let find = |kind| components.iter().position(|c| is_unit(c, &[kind]));
+    let (Some(drive), Some(plant)) = (find(UnitKind::PiDrive), find(UnitKind::Manipulator)) else {
+        return Ok(None);
+    };
+    let resources = components[plant].directory.join("resources");
+    let read = |file: &str| {
+        std::fs::read_to_string(resources.join(file)).map_err(|e| {
+            format!(
+                "component '{}': cannot read resources/{file}: {e}",
+                components[plant].name
+            )
+        })
+    };
+    let checked = CheckedResources::read(&read(crate::contract::SETTINGS_FILE)?, &read(URDF_FILE)?)?;
+    let mut robot = checked.robot;
+    robot
+        .set_drives(&checked.settings.drives)
+        .map_err(|e| e.to_string())?;
+    let n = robot.dof();
+    let q = reals(&mut components[plant], "q", n)?;
+    let armature = reals(&mut components[plant], "armature", n)?;
+    let viscous = reals(&mut components[plant], "viscous", n)?;
+    let kp = reals(&mut components[drive], "kp", n)?;
+    let ki = reals(&mut components[drive], "ki", n)?;
+    let gamma = reals(&mut components[drive], "gamma", n)?;
+    for (i, joint) in robot.joints.iter_mut().enumerate() {
+        joint.drive.armature = armature[i];
+        joint.drive.viscous = viscous[i];
+    }
+    let kp_total: Vec<f64> = (0..n).map(|i| pi_totals(kp[i], ki[i], gamma[i]).0).collect();
+    let mut ws = Workspace::new(&robot);
+    let limits = StepLimits::of(&robot, &mut ws, std::slice::from_ref(&q), &kp_total);
+    let limit = match scheme {
+        Scheme::GaussSeidel => limits.gauss_seidel,
+        Scheme::Jacobi => limits.jacobi,
+    };
+    if step < limit {
+        return Ok(None);
+    }
+    let mass = crate::dynamics::crba(&robot, &mut ws, &q);
+    let rate = |i: usize| (kp_total[i] - viscous[i]).max(0.0) / mass[(i, i)];
+    let fastest = (0..n).max_by(|&a, &b| rate(a).total_cmp(&rate(b))).unwrap_or(0);
+    Ok(Some(format!(
+        "the drive gains put the separate PiDrive + Manipulator pair past its step limit: h = {step} s >= {limit:.3e} s ({} master, at q0), so the loop is unstable; joint '{}' (Kp[{}] = {:.4e} against M_ii = {:.3e}) has the fastest velocity loop. Lower its gain, shorten the step, or run the DrivenSystem, whose plant integrates the drive inside",
+        scheme.name(),
+        robot.joints[fastest].name,
+        fastest + 1,
+        kp_total[fastest],
+        mass[(fastest, fastest)]
+    )))
+}
