@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="puma560_Manipulator" guid="{cffcee8b-2fad-5a1e-818f-29305bc252c3}" description="Manipulator with drive trains (M(q) + diag(armature)) qdd + C(q, qd) qd + g(q) + tau_f(qd) = tau for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="puma560_Manipulator" guid="{f69b794e-ea7c-4188-c439-98e06556e891}" description="Manipulator with drive trains (M(q) + diag(armature)) qdd + C(q, qd) qd + g(q) + tau_f(qd) = tau for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="puma560_Manipulator" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" />
   <UnitDefinitions>
     <Unit name="N.m">
@@ -300,7 +300,7 @@
       <Boolean />
     </ScalarVariable>
     <ScalarVariable name="tolerance" valueReference="74" description="local error tolerance of an internal ROS2 step, taken where the friction is too stiff for RK4 at max_step, relative to 1 + |y| (0: fixed steps of max_step)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.00001" />
+      <Real start="0.000002" />
     </ScalarVariable>
     <ScalarVariable name="next_substep" valueReference="75" description="the internal step the next communication step starts with" causality="local" variability="continuous" initial="calculated">
       <Real unit="s" />

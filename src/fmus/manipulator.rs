@@ -20,7 +20,7 @@ use std::ops::Range;
 /// limit: M varies along the motion), with q at the last parameter change. Where the
 /// friction is stiffer (light joints with URDF damping), RK4 would need hundreds of
 /// substeps per millisecond; there the plant takes the error-controlled, L-stable ROS2
-/// steps of [`super::rosenbrock`] (`tolerance`, default 1e-5), with the friction's
+/// steps of [`super::rosenbrock`] (`tolerance`, default 2e-6), with the friction's
 /// damping in W, as the DrivenManipulator does with its drive.
 pub struct Manipulator {
     table: VariableTable,
@@ -84,7 +84,7 @@ impl Manipulator {
 
 /// The local error tolerance of a ROS2 step where the friction is stiff: the loops of the
 /// friction-stiff arms of BENCHMARKS.md keep q within 1e-6 rad of a Radau plant's at it.
-const DEFAULT_TOLERANCE: f64 = 1e-5;
+const DEFAULT_TOLERANCE: f64 = 2e-6;
 const STIFF_TOLERANCE: Signal = TOLERANCE.described(
     "local error tolerance of an internal ROS2 step, taken where the friction is too stiff for RK4 at max_step, relative to 1 + |y| (0: fixed steps of max_step)",
 );
