@@ -1,5 +1,5 @@
 //! The co-simulation units. A unit's file declares its signals from
-//! [`crate::contract::signals`] and holds its math; `pi_gains`, `torque_limit` and
+//! [`crate::contract::signals`] and holds its math; `pi_gains`, `torque_limit`, `rosenbrock` and
 //! `plant_state` are the parts several units share, and `resources` builds the unit
 //! an FMU's resources describe. Nothing here knows the FMI C API that runs the units.
 
