@@ -159,7 +159,7 @@ fn auto_finds_nothing_for_a_robot_no_shipped_file_is_for_and_says_so() {
     );
     assert!(loaded.robot.joints.iter().all(|j| j.drive.armature == 0.0));
     assert_eq!(
-        loaded.notes,
+        loaded.gain_notes,
         [
             "no motor inertia (armature 0) at every joint: the inertia there is only the links' (tiny at the wrist), so the default drive gains are small; give a drive file with --drives FILE"
         ]
@@ -220,8 +220,12 @@ fn the_joints_alone_do_not_pick_a_file_for_another_robot_name() {
 #[test]
 fn the_urdf_alone_names_the_joints_without_motor_inertia_and_suggests_auto() {
     let loaded = load(repo_path("robots/cicese_2dof.urdf").into(), None, None);
-    assert_eq!(loaded.notes.len(), 1);
-    assert!(loaded.notes[0].contains("--drives auto"), "{}", loaded.notes[0]);
+    assert_eq!(loaded.gain_notes.len(), 1);
+    assert!(
+        loaded.gain_notes[0].contains("--drives auto"),
+        "{}",
+        loaded.gain_notes[0]
+    );
     // A drive file that gives armature for some joints: the note names only the others.
     let mut text = std::fs::read_to_string(repo_path("robots/ur5.drives.toml")).unwrap();
     text = text.replacen("armature = 0.0      # not published", "armature = 0.5", 1);
@@ -235,15 +239,15 @@ fn the_urdf_alone_names_the_joints_without_motor_inertia_and_suggests_auto() {
         Some(drives.to_str().unwrap()),
     );
     std::fs::remove_dir_all(&dir).unwrap();
-    assert_eq!(loaded.notes.len(), 1);
+    assert_eq!(loaded.gain_notes.len(), 1);
     assert!(
-        loaded.notes[0].starts_with(
+        loaded.gain_notes[0].starts_with(
             "no motor inertia (armature 0) at shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint:"
         ),
         "{}",
-        loaded.notes[0]
+        loaded.gain_notes[0]
     );
     // Rigid by choice: no note.
     let rigid = load(repo_path("robots/ur5.urdf").into(), None, Some("none"));
-    assert!(rigid.notes.is_empty());
+    assert!(rigid.gain_notes.is_empty());
 }

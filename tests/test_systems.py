@@ -169,7 +169,8 @@ def test_simulate_and_the_fmpy_master_give_the_same_loop(robofmu, exported, kind
 
 def test_the_default_loop_is_the_continuous_loop_sampled(robofmu, exported, tmp_path):
     """The co-simulated default loop of the planar arm approaches its continuous-time reference
-    (Pinocchio + Radau, from the system's own parameters) as O(h): torque and vd held over h."""
+    (Pinocchio + Radau, from the system's own parameters) as O(h) or faster: torque and vd held
+    over h."""
     system = exported("cicese_2dof", "planar-xz").systems["System"]
     errors = errors_against_the_reference(robofmu, system, reference.system_loop(system), 3.0, tmp_path)
     assert errors[0] < 1e-7, f"errors {errors} rad"
@@ -178,7 +179,7 @@ def test_the_default_loop_is_the_continuous_loop_sampled(robofmu, exported, tmp_
 def test_the_puma_loop_with_its_drive_trains_is_the_continuous_loop_sampled(robofmu, exported, tmp_path):
     """The PUMA 560 with its motors (armature on M's diagonal) and friction (viscous and smoothed
     Coulomb): the co-simulated default loop approaches the continuous reference, where Pinocchio
-    carries the armature and the friction is added by hand, as O(h)."""
+    carries the armature and the friction is added by hand, as O(h) or faster."""
     system = exported("puma560", "pose").systems["System"]
     loop = reference.system_loop(system)
     assert loop.robot.model.armature.min() > 0.17 and loop.robot.coulomb.min() > 0.5
@@ -187,7 +188,8 @@ def test_the_puma_loop_with_its_drive_trains_is_the_continuous_loop_sampled(robo
 
 def errors_against_the_reference(robofmu, system, loop, stop, tmp_path):
     """max |q - q_reference| up to `stop` at h = 1, 0.5, 0.25 ms, sampled every 10 ms; checks
-    that they halve with h (O(h))."""
+    that they at least halve with h (O(h) or better: the hold's first-order term is a slow torque
+    error, which a fast integral rejects until the second-order term is as large)."""
     expected = loop.simulate(np.arange(0, round(stop / 0.01) + 1) * 0.01)
     n = expected.q.shape[1]
     errors = []
@@ -198,7 +200,7 @@ def errors_against_the_reference(robofmu, system, loop, stop, tmp_path):
         q = np.column_stack([data[f"Manipulator.q[{i}]"] for i in range(1, n + 1)])
         errors.append(np.abs(q - expected.q).max())
     ratios = [a / b for a, b in zip(errors, errors[1:])]
-    assert all(1.6 < r < 2.5 for r in ratios), f"errors {errors} for h = 1, 0.5, 0.25 ms: ratios {ratios}"
+    assert all(r > 1.6 for r in ratios), f"errors {errors} for h = 1, 0.5, 0.25 ms: ratios {ratios}"
     return errors
 
 

@@ -177,6 +177,7 @@ def plant_parameters(manipulator, n):
     for i in range(1, n + 1):
         manipulator.pop(f"coulomb_width[{i}]")  # unused without Coulomb friction
         manipulator.pop(f"tau_max[{i}]")  # unused without limit_torque
+    manipulator.pop("tolerance")  # the friction-stiff step's; unused without friction
     assert not manipulator, f"Manipulator.ssv sets {sorted(manipulator)}, which PinocchioPlant has no counterpart for"
     return values
 

@@ -42,7 +42,7 @@ pub struct InspectArgs {
 }
 
 pub fn run(args: &InspectArgs) -> ExitCode {
-    let (mut robot, drives) = match args.robot.load() {
+    let (mut robot, drives) = match args.robot.load_for_inspection() {
         Ok(loaded) => (loaded.robot, loaded.drives),
         Err(message) => return fail(message, 1),
     };

@@ -45,9 +45,19 @@ impl RobotArgs {
         self.drives.as_deref() == Some(Path::new(AUTO_DRIVES))
     }
 
-    /// Loads the robot, saying on stderr what the user should know about its chain and
-    /// what the loader mended or ignored in its URDF.
+    /// Loads the robot for a command that computes drive gains, saying on stderr what the
+    /// user should know about its chain, its default gains and what the loader mended or
+    /// ignored in its URDF.
     pub fn load(&self) -> Result<LoadedRobot, String> {
+        let loaded = self.load_for_inspection()?;
+        for note in &loaded.gain_notes {
+            eprintln!("robofmu: note: {note}");
+        }
+        Ok(loaded)
+    }
+
+    /// Loads the robot as `load` does, without the notes on default gains.
+    pub fn load_for_inspection(&self) -> Result<LoadedRobot, String> {
         let loaded = RobotSource {
             urdf: self.robot.clone(),
             tip: self.tip.clone(),

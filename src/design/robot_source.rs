@@ -30,9 +30,11 @@ pub struct LoadedRobot {
     pub urdf_text: String,
     /// The drive file read, for the user ("none: the URDF's joints" when none).
     pub drives: String,
-    /// What the user should know about the chain: a default tip past the gripper, joints
-    /// without motor inertia.
+    /// What the user should know about the chain: a default tip past the gripper.
     pub notes: Vec<String>,
+    /// What the user should know about the default drive gains: joints without motor
+    /// inertia. Only for commands that compute gains.
+    pub gain_notes: Vec<String>,
 }
 
 /// Where the drive trains came from, for the note on joints without motor inertia.
@@ -170,8 +172,8 @@ impl RobotSource {
                 )
             }
         };
-        notes.extend(motor_inertia_note(&robot, &origin));
         Ok(LoadedRobot {
+            gain_notes: motor_inertia_note(&robot, &origin).into_iter().collect(),
             robot,
             urdf_text,
             drives,
