@@ -25,12 +25,16 @@ import subprocess
 import sys
 from pathlib import Path
 
-import numpy as np
+try:
+    import numpy as np
 
-from robofmu_scripts import ROBOFMU, ROBOTS_DIR
-from robofmu_scripts.certificate_reference import (
-    ALPHA, CASES, K, PERIOD, TUBE, Z0, Loop, Model, Region, trajectory_spec,
-)
+    from robofmu_scripts import ROBOFMU, ROBOTS_DIR
+    from robofmu_scripts.certificate_reference import (
+        ALPHA, CASES, K, PERIOD, TUBE, Z0, Loop, Model, Region, trajectory_spec,
+    )
+except ImportError as missing:
+    sys.exit(f"{missing}: install the oracle scripts' packages with `scripts/setup python requirements-oracles.txt` "
+             "and run this with .venv/bin/python")
 
 TARGETS = (1e-3, 1e-4)
 RUN_TIME = 3 * PERIOD

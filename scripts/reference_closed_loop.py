@@ -8,11 +8,16 @@ Prints the task error; writes time, x_err[j], q[i], qd[i], xi[i], vd[i], tau[i] 
 """
 
 import argparse
+import sys
 from pathlib import Path
 
-import numpy as np
+try:
+    import numpy as np
 
-from robofmu_scripts.reference import system_loop
+    from robofmu_scripts.reference import system_loop
+except ImportError as missing:
+    sys.exit(f"{missing}: install the oracle scripts' packages with `scripts/setup python requirements-oracles.txt` "
+             "and run this with .venv/bin/python")
 
 
 def main(argv=None):

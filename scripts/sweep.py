@@ -8,6 +8,8 @@
 """
 
 import argparse
+import contextlib
+import difflib
 import os
 import sys
 from pathlib import Path
@@ -19,6 +21,13 @@ try:
 except ImportError as missing:
     sys.exit(f"{missing}: install the scripts' packages with `scripts/setup python requirements-user.txt` "
              "and run this with .venv/bin/python")
+
+
+def sibling_hint(study):
+    """" (did you mean ...)" naming the study files beside a missing one that are closest to it."""
+    siblings = [p.stem for p in study.parent.glob("*.toml")] if study.parent.is_dir() else []
+    close = difflib.get_close_matches(study.stem, siblings, n=3, cutoff=0.6)
+    return f" (did you mean {' or '.join(str(study.with_name(c + '.toml')) for c in close)}?)" if close else ""
 
 
 def main(argv=None):
@@ -34,24 +43,27 @@ def main(argv=None):
     parser.add_argument("--robofmu", type=Path, default=ROBOFMU, help="the robofmu binary [default: %(default)s]")
     args = parser.parse_args(argv)
     if not args.study.is_file():
-        parser.error(f"{args.study} does not exist")
+        parser.error(f"{args.study} does not exist{sibling_hint(args.study)}")
     if args.workers < 1 or (args.chunk is not None and args.chunk < 1):
         parser.error("--workers and --chunk must be >= 1")
     if not args.robofmu.is_file():
         parser.error(f"{args.robofmu} does not exist: build it with `cargo build --release` or pass --robofmu")
-    out = args.out or args.study.with_suffix(".parquet")
+    out = (args.out or args.study.with_suffix(".parquet")).resolve()
     try:
         study = Study(args.study, args.robofmu.resolve(), out.parent / (out.name + ".exports"))
     except StudyError as error:
         parser.error(str(error))
     from dask.distributed import Client, LocalCluster
 
-    if args.scheduler:
-        client = Client(args.scheduler)
-    else:
-        client = Client(LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
-                                     dashboard_address=":0"))
-    with client:
+    # Closed here, the client and then the cluster, whose workers then stop in order; left to the
+    # interpreter's exit, they are killed with a warning each.
+    with contextlib.ExitStack() as stack:
+        if args.scheduler:
+            client = stack.enter_context(Client(args.scheduler))
+        else:
+            cluster = stack.enter_context(LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
+                                                       dashboard_address=":0"))
+            client = stack.enter_context(Client(cluster))
         try:
             computed, total = run_study(study, out, client, args.robofmu.resolve(), args.chunk)
         except StudyError as error:

@@ -112,6 +112,7 @@ def test_a_killed_study_resumes_where_it_stopped(robofmu, system, tmp_path):
 
     second = subprocess.run(command, capture_output=True, text=True, timeout=300)
     assert second.returncode == 0, second.stderr
+    assert "killing" not in second.stderr, f"the cluster's workers were killed at the end:\n{second.stderr}"
     assert f"{40 - before} runs computed, 40 in" in second.stdout, second.stdout
     _, counts = all_rows(out)
     assert len(counts) == 40 and counts.max() == 1
@@ -142,6 +143,9 @@ def test_a_diverged_run_is_a_row_with_its_reason_and_the_pictures_are_written(ro
 @pytest.mark.parametrize("text, message", [
     ('system = "{system}"\nsteps = 3\n', "unknown key(s) steps"),
     ('system = "{system}"\n[grid]\n"Plant.kp[*]" = [1.0]\n', "no component 'Plant'"),
+    ('system = "{system}"\n[grid]\n"PiDriv.kp[*]" = [1.0]\n', "no component 'PiDriv' (did you mean 'PiDrive'?)"),
+    ('system = "{system}"\n[grid]\n"PiDrive.kpp[*]" = [1.0]\n', "PiDrive has no vector 'kpp' (did you mean 'kp'?)"),
+    ('system = "{system}"\n[set]\n"PiDrive.gama[1]" = 1.0\n', "no variable 'gama[1]' (did you mean 'gamma[1]'"),
     ('system = "{system}"\n[grid]\n"PiDrive.kq[*]" = [1.0]\n', "PiDrive has no vector 'kq'"),
     ('system = "{system}"\n[grid]\n"PiDrive.kp[7]" = [1.0]\n', "PiDrive has no variable 'kp[7]' (it has kp[1], kp[2]"),
     ('system = "{system}"\n[random]\nsamples = 3\n"Rmrc.K[1]" = {{beta = [1.0, 2.0]}}\n', "must be one of"),
@@ -153,3 +157,11 @@ def test_a_study_that_cannot_run_says_what_is_wrong(robofmu, system, tmp_path, t
     with pytest.raises(StudyError, match=None) as error:
         Study(write_study(tmp_path, text, system=system), robofmu, tmp_path)
     assert message in str(error.value), str(error.value)
+
+
+def test_a_misspelt_study_file_is_named_with_the_closest_ones(robofmu):
+    study = REPO_ROOT / "studies" / "cicese_gain_mapp.toml"
+    result = subprocess.run([sys.executable, str(REPO_ROOT / "scripts" / "sweep.py"), str(study)],
+                            capture_output=True, text=True)
+    assert result.returncode == 2, result
+    assert f"{study} does not exist (did you mean {REPO_ROOT / 'studies' / 'cicese_gain_map.toml'}" in result.stderr, result.stderr

@@ -46,6 +46,7 @@ when the system or design has one (they hold for the design's own gains), c_cert
 are NaN.
 """
 
+import difflib
 import hashlib
 import itertools
 import json
@@ -92,22 +93,30 @@ def system_variables(ssp):
     return out
 
 
+def did_you_mean(name, candidates):
+    """" (did you mean 'a'?)" for the candidates closest to a misspelt name, or ""."""
+    close = difflib.get_close_matches(name, candidates, n=3, cutoff=0.6)
+    return f" (did you mean {' or '.join(repr(c) for c in close)}?)" if close else ""
+
+
 def expand(name, variables):
     """COMPONENT.VAR[*] -> every COMPONENT.VAR[i]; a plain name is checked to exist."""
     component, _, variable = name.partition(".")
     if component not in variables:
-        raise StudyError(f"'{name}': the system has no component '{component}'; it has {', '.join(variables)}")
+        raise StudyError(f"'{name}': the system has no component '{component}'{did_you_mean(component, variables)}; "
+                         f"it has {', '.join(variables)}")
     names = variables[component]
     if variable.endswith("[*]"):
         base = variable[:-3]
         found = [f"{component}.{v}" for v in names if v.startswith(base + "[") and v[len(base) + 1:-1].isdigit()]
         if not found:
-            raise StudyError(f"'{name}': {component} has no vector '{base}'")
+            vectors = sorted({v.split("[")[0] for v in names if "[" in v})
+            raise StudyError(f"'{name}': {component} has no vector '{base}'{did_you_mean(base, vectors)}")
         return found
     if variable not in names:
-        close = [v for v in names if v.split("[")[0] == variable.split("[")[0]][:6]
-        raise StudyError(f"'{name}': {component} has no variable '{variable}'" +
-                         (f" (it has {', '.join(close)})" if close else ""))
+        same_vector = [v for v in names if v.split("[")[0] == variable.split("[")[0]][:6]
+        hint = f" (it has {', '.join(same_vector)})" if same_vector else did_you_mean(variable, names)
+        raise StudyError(f"'{name}': {component} has no variable '{variable}'{hint}")
     return [name]
 
 
@@ -167,7 +176,8 @@ class Study:
             return system
         arguments = [str(a) for a in spec["export"]]
         digest = hashlib.sha256(json.dumps(arguments).encode()).hexdigest()[:12]
-        out = Path(work_dir) / f"export-{digest}"
+        # Absolute: the export runs from the study file's folder, the runs from the caller's.
+        out = Path(work_dir).resolve() / f"export-{digest}"
         command = [str(robofmu), "export", *arguments, "--out", str(out), "--name", "study"]
         if not out.is_dir():
             result = subprocess.run(command, capture_output=True, text=True, cwd=self.path.parent)
