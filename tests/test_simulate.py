@@ -66,6 +66,73 @@ def test_csv_and_plot(robofmu, puma, tmp_path):
     assert len(np.unique(pixels.reshape(-1, 3), axis=0)) > 50
 
 
+POSE_PANELS = ["task position error |x~|", "task orientation error |x~| (roll, pitch, yaw)", "task path (x, y)",
+               "joint positions", "drive torques", "drive velocity error v~"]
+PLANAR_GUARANTEED_PANELS = ["task position error |x~|", "task path (x, z)", "joint positions", "drive torques",
+                            "|z| = |(x~, xi, v~)| against the guarantee"]
+
+
+def overlap(a, b):
+    """Whether the pixel rectangles (x0, y0, x1, y1), ends excluded, share a pixel."""
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+
+
+def colored(pixels, area, color, rows=None):
+    """How many pixels of `area` (or of its `rows`) have `color` (0-255 RGB)."""
+    x0, y0, x1, y1 = area
+    y0, y1 = rows if rows is not None else (y0, y1)
+    patch = pixels[y0:y1, x0:x1]
+    return int(np.sum(np.all(np.abs(patch - np.array(color) / 255) < 2 / 255, axis=-1)))
+
+
+@pytest.mark.parametrize("case", ["puma560 pose", "cicese_2dof planar-xz with a guarantee", "panda pose"])
+def test_the_plot_tells_the_truth(robofmu, exported, request, tmp_path, case):
+    """The panels a run has data for, each with its lines; legends beside the charts, not on them; the torque
+    axis scaled to the torques, every joint's limit drawn in its colour or named off scale."""
+    robot, task = case.split()[:2]
+    export = exported(robot, task)
+    png = tmp_path / "run.png"
+    if "guarantee" in case:
+        design = request.getfixturevalue("cicese_design")
+        summary, _ = simulate(robofmu, export.systems["DrivenSystem"], "--params", design, "--plot", png)
+        assert summary["tracking"]["guarantee"] is not None
+    else:
+        summary, _ = simulate(robofmu, export.systems["System"], "--plot", png)
+    figure, pixels = summary["plot"], image.imread(png)[..., :3]
+    width, height = figure["size"]
+    assert pixels.shape[:2] == (height, width)
+    panels = {panel["title"]: panel for panel in figure["panels"]}
+    assert list(panels) == (PLANAR_GUARANTEED_PANELS if "guarantee" in case else POSE_PANELS)
+    areas = [panel["plot_area"] for panel in panels.values()]
+    for panel in panels.values():
+        assert sum(colored(pixels, panel["plot_area"], s["color"]) for s in panel["series"]) > 300, panel["title"]
+        legend = panel["legend_box"]
+        if legend is not None:
+            assert 0 <= legend[0] < legend[2] <= width and 0 <= legend[1] < legend[3] <= height, panel["title"]
+            assert not any(overlap(legend, area) for area in areas), panel["title"]
+    torques = panels["drive torques"]
+    (lo, hi), (data_lo, data_hi) = torques["y_range"], torques["data_range"]
+    assert lo <= data_lo and data_hi <= hi and hi - lo <= 2.2 * (data_hi - data_lo), torques
+    joints = len(torques["series"])
+    limits = figure["torque_limits"]
+    assert sorted(j for group in limits for j in group["joints"]) == list(range(1, joints + 1))
+    drawn = [(group, sign) for group in limits for sign, side in ((1, "upper_drawn"), (-1, "lower_drawn"))
+             if group[side]]
+    assert len(torques["levels"]) == len(drawn)
+    x0, y0, x1, y1 = torques["plot_area"]
+    for group, sign in drawn:
+        value = sign * group["value"]
+        assert lo < value < hi
+        row = round(y0 + (hi - value) / (hi - lo) * (y1 - y0))
+        for j in group["joints"]:
+            color = torques["series"][j - 1]["color"]
+            assert colored(pixels, torques["plot_area"], color, rows=(row - 3, row + 4)) > 20, (value, j)
+    if robot == "panda":
+        # 87 N m at joints 1-4, 12 N m at 5-7: the torques reach 22 N m, so 87 is off scale.
+        assert [(g["joints"], g["value"], g["upper_drawn"]) for g in limits] == [([1, 2, 3, 4], 87, False),
+                                                                                 ([5, 6, 7], 12, True)]
+
+
 def test_jacobi_reads_the_previous_step_and_still_tracks(robofmu, puma):
     gauss_seidel, _ = simulate(robofmu, puma.systems["System"], "--stop", 6)
     jacobi, _ = simulate(robofmu, puma.systems["System"], "--stop", 6, "--master", "jacobi")

@@ -98,6 +98,7 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
         eprintln!("robofmu: warning: {message}");
     }
     let mut failed = false;
+    let mut figure = None;
     if let (Some(path), Some(recorder)) = (&args.csv, &report.recorder) {
         match recorder.write_csv(path) {
             Ok(()) if !args.json => println!("wrote {}", path.display()),
@@ -118,8 +119,12 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
         );
         let guarantee = report.tracking.as_ref().and_then(|t| t.guarantee.as_ref());
         match plot(path, &title, recorder, columns, guarantee) {
-            Ok(()) if !args.json => println!("wrote {}", path.display()),
-            Ok(()) => {}
+            Ok(drawn) => {
+                if !args.json {
+                    println!("wrote {}", path.display());
+                }
+                figure = Some(drawn);
+            }
             Err(message) => {
                 eprintln!("robofmu: error: {message}");
                 failed = true;
@@ -131,7 +136,11 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
         );
     }
     if args.json {
-        println!("{}", report.to_json());
+        let mut json = report.to_json();
+        if let Some(figure) = &figure {
+            json["plot"] = figure.to_json();
+        }
+        println!("{json}");
     } else {
         print!("{}", summary(&report));
     }

@@ -4,20 +4,25 @@
 //! annotation that names the closed loop's signals, so that the run can be judged.
 
 pub mod allocation_count;
+mod axis;
 mod component;
 mod drive_check;
 mod exchange;
+mod linear_ticks;
 mod log_capture;
+mod log_ticks;
 mod parameters;
 mod plot;
+mod plot_panel;
 mod recorder;
 mod run;
 mod summary;
 mod system;
+mod torque_scale;
 mod tracking;
 mod wiring;
 
-pub use plot::{PlotColumns, plot};
+pub use plot::{Figure, PlotColumns, plot};
 pub use recorder::Recorder;
 pub use run::{Failure, Scheme, Statistics};
 pub use summary::Rates;
@@ -289,16 +294,13 @@ fn plot_columns(
         .enumerate()
         .map(|(j, c)| (c, task.is_some_and(|t| t.is_angle(j))))
         .collect();
-    let state = match (columns(Role::DriveIntegral)?, columns(Role::VelocityError)?) {
-        (Some(mut xi), Some(v)) => {
-            xi.extend(v);
-            Some(xi)
-        }
-        _ => None,
-    };
-    let units = |role| -> Result<String, String> {
+    let units = |roles: &[Role]| -> Result<String, String> {
         let mut units: Vec<String> = Vec::new();
-        for (c, k) in role_variables(loop_, role, components)?.unwrap_or_default() {
+        let mut variables = Vec::new();
+        for &role in roles {
+            variables.extend(role_variables(loop_, role, components)?.unwrap_or_default());
+        }
+        for (c, k) in variables {
             let unit = components[c].model.variables[k]
                 .unit
                 .clone()
@@ -314,11 +316,18 @@ fn plot_columns(
         task_position: columns(Role::TaskPosition)?,
         desired_position: columns(Role::DesiredTaskPosition)?,
         joint_position: columns(Role::JointPosition)?,
-        joint_position_unit: units(Role::JointPosition)?,
+        path_axes: match task {
+            Some(task) if task.dim() >= 2 => [task.coordinate_name(0), task.coordinate_name(1)],
+            _ => ["x1", "x2"],
+        },
+        joint_position_unit: units(&[Role::JointPosition])?,
         joint_torque: columns(Role::JointTorque)?,
-        joint_torque_unit: units(Role::JointTorque)?,
+        joint_torque_unit: units(&[Role::JointTorque])?,
         torque_limits: None,
-        state,
+        drive_integral: columns(Role::DriveIntegral)?,
+        velocity_error: columns(Role::VelocityError)?,
+        velocity_error_unit: units(&[Role::VelocityError])?,
+        state_unit: units(&[Role::TaskError, Role::DriveIntegral, Role::VelocityError])?,
     })
 }
 
