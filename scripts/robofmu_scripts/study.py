@@ -424,7 +424,8 @@ def plot(results, study, directory):
         axis.set_title(f"{study.path.stem}: {len(results)} runs" + (f", {len(results) - len(good)} diverged"
                                                                      if len(good) < len(results) else ""))
         axis.grid(True, which="both", alpha=0.3)
-        axis.legend()
+        # Beside the axes, where it covers no point.
+        axis.legend(loc="upper left", bbox_to_anchor=(1.02, 1), borderaxespad=0)
         path = directory / "ultimate_error.png"
         figure.savefig(path, dpi=120, bbox_inches="tight")
         plt.close(figure)
