@@ -4,7 +4,7 @@
 //! their limits and, when a guarantee is bound, |z| against its sigma and c (else the
 //! drive's velocity error).
 
-use super::plot_panel::{Area, Drawn, Entry, FONT, Level, Panel, Rect, Sample, Series, draw, error};
+use super::plot_panel::{Area, Drawn, Entry, FONT, Level, Panel, Sample, Series, draw, error};
 use super::recorder::Recorder;
 use super::torque_scale::{TorqueScale, torque_scale};
 use crate::contract::Guarantee;
@@ -285,6 +285,7 @@ fn torque_panel(
                 panel.levels.push(Level {
                     value,
                     colors: colors.clone(),
+                    phase: 0.0,
                 });
             }
         }
@@ -335,13 +336,16 @@ fn z_panel(
         vec![z],
     );
     panel.levels = vec![
+        // sigma and c are often close: c's dashes fall in sigma's gaps.
         Level {
             value: g.sigma,
             colors: vec![RED],
+            phase: 0.0,
         },
         Level {
             value: g.c,
             colors: vec![BLACK],
+            phase: 0.5,
         },
     ];
     panel.legend = vec![
@@ -481,10 +485,6 @@ fn rgb(c: &RGBColor) -> Value {
     json!([c.0, c.1, c.2])
 }
 
-fn rect_json(r: &Rect) -> Value {
-    json!(r)
-}
-
 impl Figure {
     pub fn to_json(&self) -> Value {
         let panels: Vec<Value> = self
@@ -493,8 +493,8 @@ impl Figure {
             .map(|p| {
                 json!({
                     "title": p.title,
-                    "plot_area": rect_json(&p.drawn.plot_area),
-                    "legend_box": p.drawn.legend_box.as_ref().map(rect_json),
+                    "plot_area": p.drawn.plot_area,
+                    "legend_box": p.drawn.legend_box,
                     "y_range": [p.y_range.0, p.y_range.1],
                     "data_range": [p.data_range.0, p.data_range.1],
                     "log": p.log,

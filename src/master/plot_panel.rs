@@ -6,6 +6,7 @@ use super::linear_ticks::linear_ticks;
 use super::log_ticks::log_ticks;
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 pub const FONT: &str = "sans-serif";
 pub type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
@@ -25,6 +26,8 @@ pub struct Series {
 pub struct Level {
     pub value: f64,
     pub colors: Vec<RGBColor>,
+    /// Shifts the dashes by this share of their period: two levels at one height both show.
+    pub phase: f64,
 }
 
 pub enum Sample {
@@ -62,7 +65,12 @@ pub struct Drawn {
 
 const LEGEND_FONT: u32 = 13;
 const ROW: i32 = 18;
+/// A legend entry's sample line; its label follows a gap after it.
 const SAMPLE: i32 = 28;
+const GAP: i32 = 6;
+/// Dashes across a chart, and the share of a dash's period it draws.
+const DASHES: usize = 72;
+const DASH: f64 = 0.65;
 /// The legend's first row, level with the chart's top below its caption.
 const LEGEND_TOP: i32 = 44;
 
@@ -85,7 +93,7 @@ pub fn draw(area: &Area, panel: &Panel) -> Result<Drawn, String> {
         (area.clone(), None)
     } else {
         let width = area.dim_in_pixel().0 as i32;
-        let (chart_area, legend_area) = area.split_horizontally(width - (widest + SAMPLE + 18));
+        let (chart_area, legend_area) = area.split_horizontally(width - (widest + SAMPLE + 3 * GAP));
         (
             chart_area,
             Some(draw_legend(&legend_area, &panel.legend, &style)?),
@@ -142,22 +150,29 @@ fn chart(
     for level in &panel.levels {
         let y = to_axis(level.value);
         chart
-            .draw_series(
-                dashes(x0, x1, &level.colors)
-                    .map(|(a, b, color)| PathElement::new(vec![(a, y), (b, y)], color.stroke_width(2))),
-            )
+            .draw_series(dashes(x0, x1, DASHES, &level.colors).map(|(a, b, color)| {
+                let shift = level.phase * (x1 - x0) / DASHES as f64;
+                PathElement::new(
+                    vec![(a + shift, y), ((b + shift).min(x1), y)],
+                    color.stroke_width(2),
+                )
+            }))
             .map_err(error)?;
     }
     Ok(rect(chart.plotting_area()))
 }
 
-/// The dashes of a line from a to b: (start, end, colour), the colours in turn.
-fn dashes(a: f64, b: f64, colors: &[RGBColor]) -> impl Iterator<Item = (f64, f64, RGBColor)> + '_ {
-    const DASHES: usize = 72;
-    let period = (b - a) / DASHES as f64;
-    (0..DASHES).map(move |k| {
+/// The `count` dashes of a line from a to b: (start, end, colour), the colours in turn.
+fn dashes(
+    a: f64,
+    b: f64,
+    count: usize,
+    colors: &[RGBColor],
+) -> impl Iterator<Item = (f64, f64, RGBColor)> + '_ {
+    let period = (b - a) / count as f64;
+    (0..count).map(move |k| {
         let start = a + k as f64 * period;
-        (start, start + 0.65 * period, colors[k % colors.len()])
+        (start, start + DASH * period, colors[k % colors.len()])
     })
 }
 
@@ -166,32 +181,27 @@ fn draw_legend(area: &Area, entries: &[Entry], style: &TextStyle) -> Result<Rect
     let (width, height) = area.dim_in_pixel();
     // A long legend in a short panel packs its rows closer.
     let row = ROW.min((height as i32 - LEGEND_TOP) / entries.len().max(1) as i32);
+    let centred = style.pos(Pos::new(HPos::Left, VPos::Center));
     for (k, entry) in entries.iter().enumerate() {
         let y = LEGEND_TOP + k as i32 * row;
         let text_x = match &entry.sample {
-            Sample::Text => 4,
+            Sample::Text => GAP,
             Sample::Line(color) => {
-                let line = PathElement::new(vec![(4, y), (4 + SAMPLE - 4, y)], color.stroke_width(2));
+                let line = PathElement::new(vec![(GAP, y), (SAMPLE, y)], color.stroke_width(2));
                 area.draw(&line).map_err(error)?;
-                SAMPLE + 6
+                SAMPLE + GAP
             }
             Sample::Dashes(colors) => {
-                let n = colors.len().max(2);
-                let step = f64::from(SAMPLE - 4) / n as f64;
-                for k in 0..n {
-                    let a = 4 + (k as f64 * step) as i32;
-                    let b = 4 + ((k as f64 + 0.65) * step).ceil() as i32;
+                // Every colour at least once, and a gap to tell the sample from a line.
+                let count = colors.len().max(2);
+                for (a, b, color) in dashes(f64::from(GAP), f64::from(SAMPLE), count, colors) {
                     let dash =
-                        PathElement::new(vec![(a, y), (b, y)], colors[k % colors.len()].stroke_width(2));
+                        PathElement::new(vec![(a as i32, y), (b.ceil() as i32, y)], color.stroke_width(2));
                     area.draw(&dash).map_err(error)?;
                 }
-                SAMPLE + 6
+                SAMPLE + GAP
             }
         };
-        let centred = style.pos(plotters::style::text_anchor::Pos::new(
-            plotters::style::text_anchor::HPos::Left,
-            plotters::style::text_anchor::VPos::Center,
-        ));
         area.draw_text(&entry.label, &centred, (text_x, y))
             .map_err(error)?;
     }
