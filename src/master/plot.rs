@@ -415,7 +415,10 @@ fn panels(
         Some(tau) => {
             let (panel, scale) = torque_panel(recorder, columns, tau);
             let y = scale.as_ref().map(|s| s.range);
-            (panel.linear(y), scale)
+            let panel = panel.linear(y);
+            // A run without torque data draws no limits either.
+            let scale = scale.filter(|_| panel.is_some());
+            (panel, scale)
         }
         None => (None, None),
     };
