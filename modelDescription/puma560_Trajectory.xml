@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="puma560_Trajectory" guid="{3c2e51f9-8635-15cc-a8e8-9c113a5dd3d6}" description="Task-space trajectory source (xd, xd_dot, xd_ddot) for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="puma560_Trajectory" guid="{6a850417-369d-da36-0040-7b60a21573cd}" description="Task-space trajectory source (xd, xd_dot, xd_ddot) for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="puma560_Trajectory" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" />
   <UnitDefinitions>
     <Unit name="m">
@@ -86,7 +86,7 @@
     <ScalarVariable name="xd_ddot[6]" valueReference="17" description="desired task acceleration, yaw" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" />
     </ScalarVariable>
-    <ScalarVariable name="shape" valueReference="0" description="0 = constant x0, 1 = circle about x0, 2 = quintic move x0 -&gt; x1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="shape" valueReference="0" description="0 = constant x0, 1 = circle about x0, 2 = quintic move x0 -&gt; x1, 3 = the table exported with the FMU" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" />
     </ScalarVariable>
     <ScalarVariable name="x0[1]" valueReference="18" description="constant pose, circle centre, or start of the move, x" causality="parameter" variability="fixed" initial="exact">

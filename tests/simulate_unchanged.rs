@@ -49,6 +49,7 @@ fn export(urdf: Option<&str>, task: TaskSpace, library: &Path, out: &Path) -> St
         design: None,
         step: 1e-3,
         stop: None,
+        table: None,
     };
     let plan = ExportPlan::new(&loaded, &request).unwrap();
     let library = linux_library(Some(library)).unwrap();

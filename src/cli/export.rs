@@ -4,6 +4,8 @@
 use super::{Numbers, RobotArgs, USAGE_ERROR, fail, parse_vector, refuse};
 use robofmu::Robot;
 use robofmu::contract::DEFAULT_STEP_SIZE;
+use robofmu::control::trajectory::Shape;
+use robofmu::control::trajectory_table::TableEnd;
 use robofmu::defaults::{PERIOD, StepLimits};
 use robofmu::design::{ExportPlan, ExportRequest, LoopSource, vector};
 use robofmu::fmus::RK4_FRICTION_MARGIN;
@@ -61,9 +63,21 @@ pub struct ExportArgs {
     #[arg(long, value_name = "H", default_value_t = DEFAULT_STEP_SIZE)]
     step: f64,
     /// Stop time of the systems' default experiment [default: the ramp and two turns
-    /// of the circle].
+    /// of the circle; a table's duration and 1 s, or two passes of a repeated table].
     #[arg(long, value_name = "T")]
     stop: Option<f64>,
+    /// Follow this table instead of the circle: a CSV file with a header row
+    /// `time,<task coordinates>` (e.g. time,x,y,z,roll,pitch,yaw for pose) or
+    /// `time,q1,..,qn` (joint positions, or the joints' names, turned into task
+    /// coordinates by the forward kinematics), one row per sample, time strictly
+    /// increasing. A cubic spline through the samples (zero velocity at both ends) is
+    /// xd; the arm starts on the first sample (--q0 seeds its inverse kinematics).
+    #[arg(long, value_name = "FILE", conflicts_with = "params")]
+    trajectory_table: Option<PathBuf>,
+    /// After the table's last sample: hold it, or repeat the table (its last row must
+    /// equal its first; the spline is then periodic).
+    #[arg(long, value_name = "END", default_value = "hold", value_parser = ["hold", "repeat"], requires = "trajectory_table")]
+    table_end: String,
     /// The robofmu shared library to package [default: librobofmu.so next to this program].
     #[arg(long, value_name = "FILE")]
     library: Option<PathBuf>,
@@ -81,6 +95,10 @@ pub fn run(args: &ExportArgs) -> ExitCode {
         design: args.params.as_deref(),
         step: args.step,
         stop: args.stop,
+        table: args
+            .trajectory_table
+            .as_deref()
+            .map(|path| (path, args.table_end.parse().expect("clap checked the table end"))),
     };
     let plan = match ExportPlan::new(&loaded, &request) {
         Ok(plan) => plan,
@@ -170,21 +188,35 @@ fn describe_loop(robot: &Robot, plan: &ExportPlan) -> String {
     let _ = writeln!(out, "x0 = x(q0) = {}", vector(&parameters.trajectory.x0));
     match &plan.source {
         LoopSource::Defaults(d) => {
+            let table = matches!(d.parameters.trajectory.shape, Shape::Table(_));
             let _ = writeln!(
                 out,
                 "  {} (task Jacobian conditioning {:.3})",
-                if d.chosen {
-                    "chosen inside the joint limits, away from singularities"
-                } else {
-                    "as given"
+                match (table, d.chosen) {
+                    (true, _) =>
+                        "on the table's first sample, by inverse kinematics from --q0, the table's first joint row or a ready pose",
+                    (false, true) => "chosen inside the joint limits, away from singularities",
+                    (false, false) => "as given",
                 },
                 d.conditioning
             );
-            let _ = writeln!(
-                out,
-                "trajectory: circle of radius {} m in the plane of task coordinates 1, 2 about x0, period {PERIOD} s, its radius grown over the first turn",
-                d.radius
-            );
+            let _ = match &d.parameters.trajectory.shape {
+                Shape::Table(table) => writeln!(
+                    out,
+                    "trajectory: the table's {} samples over {} s, a cubic spline from x0 (its first sample), {} at the end",
+                    table.spline().knots().len(),
+                    table.duration(),
+                    match table.end() {
+                        TableEnd::Hold => "held",
+                        TableEnd::Repeat => "repeated",
+                    }
+                ),
+                _ => writeln!(
+                    out,
+                    "trajectory: circle of radius {} m in the plane of task coordinates 1, 2 about x0, period {PERIOD} s, its radius grown over the first turn",
+                    d.radius
+                ),
+            };
             let drive = &d.drive;
             let gains = &d.parameters.drive;
             let alphas: Vec<f64> = robot
@@ -207,7 +239,7 @@ fn describe_loop(robot: &Robot, plan: &ExportPlan) -> String {
             );
             print_step_limits(&mut out, &plan.step_limits, step);
             let turn_rate = std::f64::consts::TAU / PERIOD;
-            if drive.slowest_mode < 10.0 * turn_rate {
+            if !table && drive.slowest_mode < 10.0 * turn_rate {
                 let _ = writeln!(
                     out,
                     "  warning: the slowest velocity mode ({:.1} rad/s) is within 10x of the circle's {turn_rate:.2} rad/s: the arm's inertia is so unevenly coupled that, inside the step limit at h = {step} s, the loop lags the circle; a smaller --step raises every gain as 1/h",

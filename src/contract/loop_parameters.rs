@@ -5,7 +5,7 @@
 
 use super::signals::{
     CIRCLE, CIRCLE_AXIS1, CIRCLE_AXIS2, CONSTANT, DURATION, GAMMA, KI, KP, NULL_SPACE_GAIN, PERIOD, Q0, QD0,
-    QUINTIC, RADIUS, RAMP, REST_POSITION, SHAPE, T_START, TASK_GAIN, X0, X1, XI0,
+    QUINTIC, RADIUS, RAMP, REST_POSITION, SHAPE, T_START, TABLE, TASK_GAIN, X0, X1, XI0,
 };
 use super::unit_kind::UnitKind;
 use super::variables::Start;
@@ -189,6 +189,7 @@ fn trajectory_values(trajectory: &Trajectory) -> Vec<(String, Start)> {
             ],
         ),
         Shape::Quintic { duration } => (QUINTIC, vec![(DURATION.name, Start::Real(duration))]),
+        Shape::Table(_) => (TABLE, vec![]),
     };
     let mut out = vec![(SHAPE.name.to_owned(), Start::Integer(shape))];
     for (name, values) in [(X0.name, &trajectory.x0), (X1.name, &trajectory.x1)] {
@@ -240,6 +241,11 @@ fn trajectory_from_values(values: Option<&BTreeMap<String, Start>>, m: usize) ->
         QUINTIC => Shape::Quintic {
             duration: real(DURATION.name)?,
         },
+        TABLE => {
+            return Err(format!(
+                "Trajectory.shape = {TABLE} (table): a table's samples are not start values; give the table to the export (--trajectory-table FILE)"
+            ));
+        }
         other => {
             return Err(format!(
                 "Trajectory.shape = {other} is not 0 (constant), 1 (circle) or 2 (quintic)"

@@ -22,13 +22,15 @@ pub const XD: Signal = signal("xd", Output, Continuous, TaskCoordinates, Task(Po
 pub const XD_DOT: Signal = signal("xd_dot", Output, Continuous, TaskCoordinates, Task(Velocity), "desired task velocity");
 pub const XD_DDOT: Signal = signal("xd_ddot", Output, Continuous, TaskCoordinates, Task(Effort), "desired task acceleration");
 pub const SHAPE: Signal = signal("shape", Parameter, Fixed, Scalar, NoUnit,
-    "0 = constant x0, 1 = circle about x0, 2 = quintic move x0 -> x1");
+    "0 = constant x0, 1 = circle about x0, 2 = quintic move x0 -> x1, 3 = the table exported with the FMU");
 /// SHAPE: x0, held.
 pub const CONSTANT: i32 = 0;
 /// SHAPE: a circle about x0.
 pub const CIRCLE: i32 = 1;
 /// SHAPE: a quintic move from x0 to x1.
 pub const QUINTIC: i32 = 2;
+/// SHAPE: the spline through the table in the FMU's resources/export.json.
+pub const TABLE: i32 = 3;
 pub const X0: Signal = signal("x0", Parameter, Fixed, TaskCoordinates, Task(Position),
     "constant pose, circle centre, or start of the move");
 pub const X1: Signal = signal("x1", Parameter, Fixed, TaskCoordinates, Task(Position), "end of the quintic move");

@@ -1,11 +1,14 @@
 //! Desired task trajectories with exact first and second derivatives: a constant
-//! x0, a circle about x0 in the plane of two task coordinates, or a quintic move
-//! x0 -> x1 (zero velocity and acceleration at both ends). Motion starts at t_start.
+//! x0, a circle about x0 in the plane of two task coordinates, a quintic move
+//! x0 -> x1 (zero velocity and acceleration at both ends), or a table's spline.
+//! Motion starts at t_start.
 
+use super::trajectory_table::{TableEnd, TrajectoryTable};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
+use std::sync::Arc;
 
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "shape", rename_all = "lowercase")]
 pub enum Shape {
     Constant,
@@ -23,6 +26,9 @@ pub enum Shape {
     Quintic {
         duration: f64,
     },
+    /// The spline through a table's samples, its first sample at t_start (x0 is the
+    /// first sample, x1 the last).
+    Table(Arc<TrajectoryTable>),
 }
 
 /// The quintic blend s(u) = 10u^3 - 15u^4 + 6u^5 on [0, 1] and its first two
@@ -47,10 +53,10 @@ fn blend_in_time(elapsed: f64, duration: f64) -> [f64; 3] {
 }
 
 /// Writes xd(t), xd_dot(t), xd_ddot(t) for the shape; `x1` is used by the quintic.
-/// Before `t_start` the trajectory rests at its start point.
+/// Before `t_start` the trajectory rests at its start point. Allocates nothing.
 #[allow(clippy::too_many_arguments)]
 pub fn evaluate(
-    shape: Shape,
+    shape: &Shape,
     t_start: f64,
     x0: &[f64],
     x1: &[f64],
@@ -60,11 +66,19 @@ pub fn evaluate(
     xd_ddot: &mut [f64],
 ) {
     let elapsed = (t - t_start).max(0.0);
+    if let Shape::Table(table) = shape {
+        table.spline().evaluate(elapsed, xd, xd_dot, xd_ddot);
+        if t < t_start {
+            xd_dot.fill(0.0);
+            xd_ddot.fill(0.0);
+        }
+        return;
+    }
     xd.copy_from_slice(x0);
     xd_dot.fill(0.0);
     xd_ddot.fill(0.0);
     if t < t_start {
-        if let Shape::Circle {
+        if let &Shape::Circle {
             radius, ramp, axes, ..
         } = shape
             && ramp <= 0.0
@@ -73,8 +87,8 @@ pub fn evaluate(
         }
         return;
     }
-    match shape {
-        Shape::Constant => {}
+    match *shape {
+        Shape::Constant | Shape::Table(_) => {}
         Shape::Circle {
             radius,
             period,
@@ -127,7 +141,7 @@ impl Trajectory {
         let m = self.x0.len();
         let (mut xd, mut xd_dot, mut xd_ddot) = (vec![0.0; m], vec![0.0; m], vec![0.0; m]);
         evaluate(
-            self.shape,
+            &self.shape,
             self.t_start,
             &self.x0,
             &self.x1,
@@ -139,27 +153,54 @@ impl Trajectory {
         (xd, xd_dot, xd_ddot)
     }
 
-    /// How long one pass takes: a circle's ramp and period, a move's duration (0 for a constant).
+    /// How long one pass takes: a circle's ramp and period, a move's duration, a
+    /// table's first to last sample (0 for a constant).
     pub fn duration(&self) -> f64 {
         match self.shape {
             Shape::Constant => 0.0,
             Shape::Circle { period, ramp, .. } => ramp + period,
             Shape::Quintic { duration } => duration,
+            Shape::Table(ref table) => table.duration(),
+        }
+    }
+
+    /// The trajectory through `table`'s samples from t_start.
+    pub fn table(table: Arc<TrajectoryTable>, t_start: f64) -> Trajectory {
+        Trajectory {
+            x0: table.first().to_vec(),
+            x1: table.last().to_vec(),
+            shape: Shape::Table(table),
+            t_start,
         }
     }
 
     /// The instants after t_start where xd''' jumps while xd, xd_dot and xd_ddot stay
     /// continuous: the end of a circle's ramp and of a move. A rate of something built
     /// from xd_ddot has two one-sided values there.
+    /// A table's spline has a piecewise constant xd''' that jumps at every knot, and
+    /// a held one's xd_ddot steps to zero at both ends (listed too: a rate of
+    /// something built from it has two one-sided values there as well).
     pub fn jerk_jumps(&self) -> Vec<f64> {
         match self.shape {
             Shape::Circle { ramp, .. } if ramp > 0.0 => vec![self.t_start + ramp],
             Shape::Quintic { duration } => vec![self.t_start + duration],
+            Shape::Table(ref table) => {
+                let knots = table.spline().knots();
+                let passes = match table.end() {
+                    TableEnd::Hold => 1,
+                    TableEnd::Repeat => 2,
+                };
+                (0..passes)
+                    .flat_map(|p| knots.iter().map(move |k| k + p as f64 * knots[knots.len() - 1]))
+                    .map(|k| self.t_start + k)
+                    .collect()
+            }
             Shape::Circle { .. } | Shape::Constant => Vec::new(),
         }
     }
 
-    /// The spec [`Trajectory::parse`] reads back, every number with all its digits.
+    /// The spec [`Trajectory::parse`] reads back, every number with all its digits; a
+    /// table's samples are not in it (`shape=table` names the shape only).
     pub fn spec(&self) -> String {
         let list = |v: &[f64]| v.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(",");
         let mut items = vec![format!("x0={}", list(&self.x0))];
@@ -183,6 +224,7 @@ impl Trajectory {
                 items.insert(0, "shape=quintic".into());
                 items.push(format!("x1={};duration={duration:?}", list(&self.x1)));
             }
+            Shape::Table(_) => items.insert(0, "shape=table".into()),
         }
         if self.t_start != 0.0 {
             items.push(format!("t_start={:?}", self.t_start));
@@ -268,6 +310,12 @@ impl Trajectory {
                     return Err(format!("duration={duration} must be > 0"));
                 }
                 Shape::Quintic { duration }
+            }
+            "table" => {
+                return Err(
+                    "a table trajectory is read from its file: table=FILE (see `robofmu export --help`)"
+                        .into(),
+                );
             }
             other => return Err(format!("shape={other}; expected constant, circle or quintic")),
         };

@@ -5,19 +5,25 @@
 //! pair (the DrivenManipulator gets the same, so both systems run the same loop).
 
 mod drive_bandwidth;
+mod follow_path;
 mod ready_pose;
 mod start_circle;
+mod start_table;
 mod step_limit;
 
 pub use drive_bandwidth::{DriveDefaults, IntegralRule, STEP_MARGIN, drive_defaults, velocity_modes};
 pub use ready_pose::{Conditioning, chain_length, joint_range, ready_pose_candidates};
 pub use start_circle::{PERIOD, RADII, circle, start_circle};
+use start_table::start_table;
 pub use step_limit::StepLimits;
 
 use crate::contract::LoopParameters;
+use crate::control::trajectory::{Shape, Trajectory};
+use crate::control::trajectory_table::TrajectoryTable;
 use crate::kinematics::TaskSpace;
 use crate::model::Robot;
 use crate::workspace::Workspace;
+use std::sync::Arc;
 
 /// Ready-pose candidates tried, best conditioned first, until one has a circle.
 const CANDIDATES_TRIED: usize = 48;
@@ -62,6 +68,11 @@ pub enum DefaultsError {
         "no start configuration found that follows a small circle within the joint limits (the best tried: {reason}); give one with --q0"
     )]
     NoReadyPose { reason: String },
+    /// No seed reached a start from which the arm follows the table.
+    #[error(
+        "no start configuration found from which the arm follows the table within its joint limits (from the best seed tried: {reason}); give a seed near the table's start with --q0"
+    )]
+    NoTableStart { reason: String },
 }
 
 /// The defaults for `robot` and `task` at communication step `step`, from q0 if
@@ -72,6 +83,20 @@ pub fn loop_defaults(
     q0: Option<&[f64]>,
     step: f64,
 ) -> Result<LoopDefaults, DefaultsError> {
+    loop_defaults_for(robot, task, q0, step, None)
+}
+
+/// [`loop_defaults`] for the desired motion `table` (from t = 0) instead of the start
+/// circle: q0 (given, else each ready pose) is the seed of the inverse
+/// kinematics onto the table's first sample, and the drive gains are chosen over the
+/// configurations along the table.
+pub fn loop_defaults_for(
+    robot: &Robot,
+    task: TaskSpace,
+    q0: Option<&[f64]>,
+    step: f64,
+    table: Option<&Arc<TrajectoryTable>>,
+) -> Result<LoopDefaults, DefaultsError> {
     let n = robot.dof();
     if task.dim() > n {
         return Err(DefaultsError::TaskTooLarge { task, n });
@@ -79,6 +104,22 @@ pub fn loop_defaults(
     let mut ws = Workspace::new(robot);
     let mut conditioning = Conditioning::new(robot, task);
     let chosen = q0.is_none();
+    let on_table = table.map(|table| Trajectory::table(table.clone(), 0.0));
+    let motion = |ws: &mut Workspace, q: &[f64]| match (&on_table, table) {
+        (Some(trajectory), Some(table)) => {
+            let mut conditioning = Conditioning::new(robot, task);
+            start_table(
+                robot,
+                ws,
+                trajectory,
+                table.spline().knots(),
+                q,
+                &mut conditioning,
+            )
+            .map(|path| (trajectory.clone(), path))
+        }
+        _ => start_circle(robot, task, ws, q),
+    };
     let (q0, (trajectory, samples)) = match q0 {
         Some(q0) => {
             for (i, joint) in robot.joints.iter().enumerate() {
@@ -96,12 +137,12 @@ pub fn loop_defaults(
             if conditioning.at(robot, &mut ws, q0).is_none_or(|c| c < 1e-6) {
                 return Err(DefaultsError::Singular { q0: q0.to_vec() });
             }
-            let circle =
-                start_circle(robot, task, &mut ws, q0).map_err(|reason| DefaultsError::NoCircle {
-                    q0: q0.to_vec(),
-                    reason,
-                })?;
-            (q0.to_vec(), circle)
+            let (trajectory, samples) = motion(&mut ws, q0).map_err(|reason| DefaultsError::NoCircle {
+                q0: q0.to_vec(),
+                reason,
+            })?;
+            // On a table the start is the seed's solution on its first sample.
+            (samples[0].clone(), (trajectory, samples))
         }
         None => {
             let mut last = format!(
@@ -112,15 +153,18 @@ pub fn loop_defaults(
                 .into_iter()
                 .take(CANDIDATES_TRIED)
             {
-                match start_circle(robot, task, &mut ws, &q) {
-                    Ok(circle) => {
-                        found = Some((q, circle));
+                match motion(&mut ws, &q) {
+                    Ok((trajectory, samples)) => {
+                        found = Some((samples[0].clone(), (trajectory, samples)));
                         break;
                     }
                     Err(reason) => last = format!("q0 = {q:.4?}: {reason}"),
                 }
             }
-            found.ok_or(DefaultsError::NoReadyPose { reason: last })?
+            found.ok_or(match table {
+                None => DefaultsError::NoReadyPose { reason: last },
+                Some(_) => DefaultsError::NoTableStart { reason: last },
+            })?
         }
     };
     let score = conditioning.at(robot, &mut ws, &q0).unwrap_or(0.0);
@@ -133,7 +177,7 @@ pub fn loop_defaults(
         IntegralRule::PerJoint,
     );
     let radius = match trajectory.shape {
-        crate::control::trajectory::Shape::Circle { radius, .. } => radius,
+        Shape::Circle { radius, .. } => radius,
         _ => 0.0,
     };
     Ok(LoopDefaults {

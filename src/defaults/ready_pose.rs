@@ -70,6 +70,10 @@ impl Conditioning {
     pub fn x(&self) -> &[f64] {
         self.task.x.as_slice()
     }
+
+    pub fn space(&self) -> TaskSpace {
+        self.task.space
+    }
 }
 
 /// The length of the chain: the distances between consecutive joint origins and from

@@ -1,9 +1,10 @@
 //! The default desired motion: a small circle about the tip's start pose, reachable
 //! without leaving the joint limits or nearing a singularity.
 
-use super::ready_pose::{Conditioning, joint_range};
+use super::follow_path::{PathLimits, follow_path};
+use super::ready_pose::Conditioning;
 use crate::control::trajectory::{Shape, Trajectory};
-use crate::kinematics::{InverseKinematics, TaskSpace};
+use crate::kinematics::TaskSpace;
 use crate::model::Robot;
 use crate::workspace::Workspace;
 
@@ -13,8 +14,6 @@ pub const RADII: [f64; 4] = [0.05, 0.025, 0.0125, 0.00625];
 pub const PERIOD: f64 = 4.0;
 /// Points of the circle checked, each solved from the one before.
 const CIRCLE_POINTS: usize = 72;
-/// Longest straight move of the IK target between two solves (m or rad).
-const CONTINUATION_STEP: f64 = 0.005;
 /// Every joint stays this fraction of its range away from its limits.
 const LIMIT_MARGIN: f64 = 0.02;
 /// The conditioning may not fall below this fraction of its value at q0.
@@ -53,53 +52,32 @@ pub fn start_circle(
     let mut last_failure = String::new();
     for radius in RADII {
         let trajectory = circle(&x0, radius);
-        match follow(robot, task, ws, &trajectory, q0, &mut conditioning, start) {
-            Ok(samples) => return Ok((trajectory, samples)),
+        // The ring of full radius, which the ramp's spiral stays inside.
+        let ramp = trajectory.duration() - PERIOD;
+        let times: Vec<f64> = (0..=CIRCLE_POINTS)
+            .map(|k| ramp + PERIOD * k as f64 / CIRCLE_POINTS as f64)
+            .collect();
+        let limits = PathLimits {
+            limit_margin: LIMIT_MARGIN,
+            least_conditioning: CONDITIONING_DROP * start,
+        };
+        let phase = |t: f64| format!("at phase {:.0} degrees", 360.0 * (t - ramp) / PERIOD);
+        match follow_path(
+            robot,
+            ws,
+            &trajectory,
+            &times,
+            &phase,
+            q0,
+            &mut conditioning,
+            limits,
+        ) {
+            Ok(mut samples) => {
+                samples.insert(0, q0.to_vec());
+                return Ok((trajectory, samples));
+            }
             Err(reason) => last_failure = format!("a circle of radius {radius} m about x(q0): {reason}"),
         }
     }
     Err(last_failure)
-}
-
-fn follow(
-    robot: &Robot,
-    task: TaskSpace,
-    ws: &mut Workspace,
-    trajectory: &Trajectory,
-    q0: &[f64],
-    conditioning: &mut Conditioning,
-    start: f64,
-) -> Result<Vec<Vec<f64>>, String> {
-    let mut ik = InverseKinematics::new(task, robot);
-    let mut q = q0.to_vec();
-    let mut samples = vec![q.clone()];
-    // The ring of full radius, which the ramp's spiral stays inside.
-    let ramp = trajectory.duration() - PERIOD;
-    for k in 0..=CIRCLE_POINTS {
-        let t = ramp + PERIOD * k as f64 / CIRCLE_POINTS as f64;
-        let (xd, _, _) = trajectory.at(t);
-        ik.follow(robot, ws, &xd, &mut q, CONTINUATION_STEP)
-            .map_err(|e| format!("at phase {:.0} degrees {e}", 360.0 * (t - ramp) / PERIOD))?;
-        for (i, &qi) in q.iter().enumerate() {
-            let (lo, hi) = joint_range(robot, i);
-            let margin = LIMIT_MARGIN * (hi - lo);
-            let limited = robot.joints[i].limits.has_position_limits();
-            if limited && !(qi > lo + margin && qi < hi - margin) {
-                return Err(format!(
-                    "joint '{}' reaches {qi:.4} at phase {:.0} degrees, within {LIMIT_MARGIN} of its range of its limits [{lo}, {hi}]",
-                    robot.joints[i].name,
-                    360.0 * (t - ramp) / PERIOD
-                ));
-            }
-        }
-        let here = conditioning.at(robot, ws, &q).unwrap_or(0.0);
-        if here < CONDITIONING_DROP * start {
-            return Err(format!(
-                "the arm nears a singularity at phase {:.0} degrees (conditioning {here:.3} against {start:.3} at q0)",
-                360.0 * (t - ramp) / PERIOD
-            ));
-        }
-        samples.push(q.clone());
-    }
-    Ok(samples)
 }

@@ -1,20 +1,22 @@
 //! What an export writes: its name, the loop's parameters (the defaults, or a design
 //! file's) and the systems' experiment, checked before anything is written.
 
-use super::input::InputError;
+use super::input::{InputError, read_trajectory_table};
 use super::robot_source::LoadedRobot;
 use crate::Robot;
 use crate::contract::LoopParameters;
 use crate::contract::identifier;
 use crate::contract::{DesignFile, DesignTarget, Guarantee};
 use crate::control::trajectory::Shape;
-use crate::defaults::{LoopDefaults, PERIOD, StepLimits, loop_defaults};
+use crate::control::trajectory_table::{TableEnd, TableFile};
+use crate::defaults::{LoopDefaults, PERIOD, StepLimits, loop_defaults, loop_defaults_for};
 use crate::fmus::friction_substep;
 use crate::kinematics::TaskSpace;
 use crate::package::ClosedLoopExport;
 use crate::workspace::Workspace;
 use serde_json::Value;
 use std::path::Path;
+use std::sync::Arc;
 
 /// What to export.
 #[derive(Clone, Debug)]
@@ -30,6 +32,8 @@ pub struct ExportRequest<'a> {
     pub step: f64,
     /// The systems' stop time [default: [`default_stop_time`]].
     pub stop: Option<f64>,
+    /// A table file to follow instead of the default circle, and its end; not with `design`.
+    pub table: Option<(&'a Path, TableEnd)>,
 }
 
 /// The loop's parameters and where they came from.
@@ -76,6 +80,11 @@ impl ExportPlan {
             None => default_name(&robot.name, task),
         };
         let source = match request.design {
+            Some(_) if request.table.is_some() => {
+                return Err(InputError::Invalid(
+                    "--trajectory-table and --params both give the trajectory; give one".into(),
+                ));
+            }
             Some(path) => {
                 let target = DesignTarget::of(robot, &loaded.urdf_text, task);
                 let design = read_design_for(path, robot, task, &target).map_err(InputError::Failed)?;
@@ -87,8 +96,16 @@ impl ExportPlan {
                         .check_len("--q0", q0)
                         .map_err(|e| InputError::Invalid(e.to_string()))?;
                 }
-                let defaults = loop_defaults(robot, task, request.q0, step)
-                    .map_err(|e| InputError::Failed(format!("{}: {e}", robot.name)))?;
+                let defaults = match request.table {
+                    None => loop_defaults(robot, task, request.q0, step),
+                    Some((path, end)) => {
+                        let TableFile { table, first_joints } =
+                            read_trajectory_table(path, robot, task, end)?;
+                        let seed = request.q0.map(<[f64]>::to_vec).or(first_joints);
+                        loop_defaults_for(robot, task, seed.as_deref(), step, Some(&Arc::new(table)))
+                    }
+                }
+                .map_err(|e| InputError::Failed(format!("{}: {e}", robot.name)))?;
                 LoopSource::Defaults(Box::new(defaults))
             }
         };
@@ -156,13 +173,18 @@ pub fn default_name(robot: &str, task: TaskSpace) -> String {
 }
 
 /// The ramp and two turns of a circle, the move and one second for a quintic, 4 s
-/// for a constant target.
+/// for a constant target, a held table and one second, two passes of a repeated one.
 pub fn default_stop_time(parameters: &LoopParameters) -> f64 {
     let t = &parameters.trajectory;
     match t.shape {
         Shape::Circle { period, ramp, .. } => t.t_start + ramp + 2.0 * period,
         Shape::Quintic { duration } => t.t_start + duration + 1.0,
         Shape::Constant => t.t_start + PERIOD,
+        // Two passes of a repeated table; a held one's pass and a second to settle.
+        Shape::Table(ref table) => match table.end() {
+            TableEnd::Repeat => t.t_start + 2.0 * table.duration(),
+            TableEnd::Hold => t.t_start + table.duration() + 1.0,
+        },
     }
 }
 

@@ -5,9 +5,11 @@ use super::robot_source::LoadedRobot;
 use crate::Robot;
 use crate::contract::DEFAULT_STEP_SIZE;
 use crate::control::trajectory::Trajectory;
-use crate::defaults::loop_defaults;
+use crate::control::trajectory_table::{TableEnd, TableFile, read_table};
+use crate::defaults::{loop_defaults, loop_defaults_for};
 use crate::kinematics::TaskSpace;
 use std::fmt;
+use std::path::Path;
 
 /// Why a request cannot be designed for.
 #[derive(Clone, Debug, PartialEq)]
@@ -40,8 +42,10 @@ pub struct DesignInput {
 }
 
 impl DesignInput {
-    /// `trajectory` is the Trajectory FMU's parameters ("shape=circle;x0=...") or `default`,
-    /// the circle `robofmu export` makes from `q0` (or from the start it chooses).
+    /// `trajectory` is the Trajectory FMU's parameters ("shape=circle;x0=..."), `default`,
+    /// the circle `robofmu export` makes from `q0` (or from the start it chooses), or
+    /// `table=FILE` (`;end=repeat` to repeat it), the table `robofmu export
+    /// --trajectory-table FILE` exports, started where that export starts it.
     pub fn new(
         loaded: LoadedRobot,
         space: TaskSpace,
@@ -58,7 +62,16 @@ impl DesignInput {
                 .check_len("--q0", q0)
                 .map_err(|e| InputError::Invalid(e.to_string()))?;
         }
-        let (trajectory, q0) = if trajectory == "default" {
+        let (trajectory, q0) = if let Some(table_spec) = trajectory.strip_prefix("table=") {
+            let (file, end) = table_spec_parts(table_spec)?;
+            let TableFile { table, first_joints } =
+                read_trajectory_table(Path::new(file), &robot, space, end)?;
+            let table = std::sync::Arc::new(table);
+            let seed = q0.map(<[f64]>::to_vec).or(first_joints);
+            let defaults = loop_defaults_for(&robot, space, seed.as_deref(), DEFAULT_STEP_SIZE, Some(&table))
+                .map_err(|e| InputError::Failed(format!("--trajectory table={file}: {e}")))?;
+            (defaults.parameters.trajectory, defaults.parameters.q0)
+        } else if trajectory == "default" {
             let defaults = loop_defaults(&robot, space, q0, DEFAULT_STEP_SIZE)
                 .map_err(|e| InputError::Failed(format!("--trajectory default: {e}")))?;
             (defaults.parameters.trajectory, defaults.parameters.q0)
@@ -79,4 +92,41 @@ impl DesignInput {
             tube,
         })
     }
+}
+
+/// FILE and the end of `FILE[;end=hold|repeat]`.
+fn table_spec_parts(spec: &str) -> Result<(&str, TableEnd), InputError> {
+    let mut items = spec.split(';').map(str::trim);
+    let file = items.next().unwrap_or_default();
+    let mut end = TableEnd::Hold;
+    for item in items.filter(|s| !s.is_empty()) {
+        end = match item.strip_prefix("end=") {
+            Some(value) => value
+                .parse()
+                .map_err(|e| InputError::Invalid(format!("--trajectory table={spec}: {e}")))?,
+            None => {
+                return Err(InputError::Invalid(format!(
+                    "--trajectory table={spec}: '{item}' is not end=hold or end=repeat"
+                )));
+            }
+        };
+    }
+    Ok((file, end))
+}
+
+/// The table file at `path` for `robot` and `task` (see
+/// [`crate::control::trajectory_table`]).
+pub fn read_trajectory_table(
+    path: &Path,
+    robot: &Robot,
+    task: TaskSpace,
+    end: TableEnd,
+) -> Result<TableFile, InputError> {
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        InputError::Invalid(format!(
+            "cannot read the trajectory table {}: {e}",
+            path.display()
+        ))
+    })?;
+    read_table(&text, &path.display().to_string(), robot, task, end).map_err(InputError::Invalid)
 }

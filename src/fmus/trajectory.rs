@@ -1,7 +1,7 @@
 use super::{Log, Unit};
 use crate::contract::signals::{
     CIRCLE, CIRCLE_AXIS1, CIRCLE_AXIS2, CONSTANT, DURATION, PERIOD, QUINTIC, RADIUS, RAMP, SHAPE, T_START,
-    X0, X1, XD, XD_DDOT, XD_DOT,
+    TABLE, X0, X1, XD, XD_DDOT, XD_DOT,
 };
 use crate::contract::{TableBuilder, Values, VariableTable};
 use crate::control::trajectory::{Shape, Trajectory as Motion, evaluate};
@@ -12,6 +12,8 @@ use std::ops::Range;
 /// those of [`crate::control::trajectory`].
 pub struct Trajectory {
     table: VariableTable,
+    /// The table shape the unit was exported with (its spline built once, here).
+    samples: Option<Shape>,
     m: usize,
     /// xd, then xd_dot and xd_ddot right after it.
     xd: Range<usize>,
@@ -41,7 +43,9 @@ impl Trajectory {
                 ramp,
             } => (CIRCLE, radius, period, axes, ramp, 2.0),
             Shape::Quintic { duration } => (QUINTIC, 0.05, 4.0, [0, 1.min(m - 1)], 0.0, duration),
+            Shape::Table(_) => (TABLE, 0.05, 4.0, [0, 1.min(m - 1)], 0.0, 2.0),
         };
+        let samples = matches!(motion.shape, Shape::Table(_)).then(|| motion.shape.clone());
         let mut t = TableBuilder::new(None, Some(task));
         let xd = t.zeros(&XD);
         let xd_dot = t.zeros(&XD_DOT);
@@ -59,6 +63,7 @@ impl Trajectory {
         debug_assert!(xd_dot.start == xd.end && xd_ddot.start == xd_dot.end && x0.start == xd_ddot.end);
         Trajectory {
             table: t.finish(),
+            samples,
             m,
             xd,
             x0,
@@ -102,8 +107,12 @@ impl Unit for Trajectory {
             }
             QUINTIC if v.reals[self.duration] > 0.0 => Ok(()),
             QUINTIC => Err(format!("duration = {} s must be > 0", v.reals[self.duration])),
+            TABLE if self.samples.is_some() => Ok(()),
+            TABLE => Err(format!(
+                "shape = {TABLE} (table), but this FMU was exported without a table; export it with --trajectory-table FILE, or choose 0 (constant), 1 (circle) or 2 (quintic)"
+            )),
             other => Err(format!(
-                "shape = {other} is not 0 (constant), 1 (circle) or 2 (quintic)"
+                "shape = {other} is not 0 (constant), 1 (circle), 2 (quintic) or 3 (table)"
             )),
         }
     }
@@ -113,20 +122,13 @@ impl Unit for Trajectory {
     }
 
     fn update_outputs(&mut self, v: &mut Values, time: f64, _log: &mut dyn Log) {
-        let shape = match v.integers[self.shape] {
-            CIRCLE => Shape::Circle {
-                radius: v.reals[self.radius],
-                period: v.reals[self.period],
-                axes: [
-                    (v.integers[self.axis1] - 1) as usize,
-                    (v.integers[self.axis2] - 1) as usize,
-                ],
-                ramp: v.reals[self.ramp],
-            },
-            QUINTIC => Shape::Quintic {
-                duration: v.reals[self.duration],
-            },
-            _ => Shape::Constant,
+        let other;
+        let shape = match (v.integers[self.shape], &self.samples) {
+            (TABLE, Some(samples)) => samples,
+            (code, _) => {
+                other = shape_of(code, v, self);
+                &other
+            }
         };
         let t_start = v.reals[self.t_start];
         // The table lists the outputs xd, xd_dot, xd_ddot before the parameters x0, x1.
@@ -141,5 +143,24 @@ impl Unit for Trajectory {
     fn do_step(&mut self, values: &mut Values, time: f64, h: f64, log: &mut dyn Log) -> Result<(), String> {
         self.update_outputs(values, time + h, log);
         Ok(())
+    }
+}
+
+/// The shape of code `code` (not a table) from the unit's parameters.
+fn shape_of(code: i32, v: &Values, unit: &Trajectory) -> Shape {
+    match code {
+        CIRCLE => Shape::Circle {
+            radius: v.reals[unit.radius],
+            period: v.reals[unit.period],
+            axes: [
+                (v.integers[unit.axis1] - 1) as usize,
+                (v.integers[unit.axis2] - 1) as usize,
+            ],
+            ramp: v.reals[unit.ramp],
+        },
+        QUINTIC => Shape::Quintic {
+            duration: v.reals[unit.duration],
+        },
+        _ => Shape::Constant,
     }
 }
