@@ -7,8 +7,12 @@ use common::counting_allocator::{Counting, allocations};
 use common::fmu::{Unpacked, hot_path};
 use robofmu::Robot;
 use robofmu::contract::UnitKind;
+use robofmu::control::trajectory::Trajectory;
+use robofmu::control::trajectory_table::{TableEnd, TrajectoryTable};
+use robofmu::defaults::loop_defaults;
 use robofmu::fmi2::types::Status;
 use robofmu::kinematics::TaskSpace;
+use std::sync::Arc;
 
 #[global_allocator]
 static GLOBAL: Counting = Counting;
@@ -24,10 +28,27 @@ fn do_step_and_value_access_do_not_allocate() {
     // A wrist damper too stiff for RK4 at 1 ms: the Manipulator takes its ROS2 steps.
     let mut stiff = robot.clone();
     stiff.joints[5].drive.viscous = 1e3;
-    let units = UnitKind::ALL.iter().map(|&unit| (unit, &robot));
-    for (unit, robot) in units.chain([(UnitKind::Manipulator, &stiff)]) {
-        let fmu = Unpacked::export(robot, text, unit, TaskSpace::Pose, "alloc");
-        let slave = fmu.instantiate(&format!("alloc-{unit}"));
+    let units = UnitKind::ALL.iter().map(|&unit| (unit, &robot, false));
+    // And the Trajectory of a repeated table, its knots 10 ms apart: 49 steps cross
+    // knots and the wrap.
+    let table = [(UnitKind::Trajectory, &robot, true)];
+    for (unit, robot, on_table) in units.chain([(UnitKind::Manipulator, &stiff, false)]).chain(table) {
+        let mut parameters = loop_defaults(robot, TaskSpace::Pose, None, 1e-3)
+            .unwrap()
+            .parameters;
+        if on_table {
+            let x0 = parameters.trajectory.x0.clone();
+            let time: Vec<f64> = (0..5).map(|k| 0.01 * k as f64).collect();
+            let points: Vec<Vec<f64>> = [0.0, 0.01, -0.01, 0.02, 0.0]
+                .iter()
+                .map(|d| x0.iter().map(|x| x + d).collect())
+                .collect();
+            let table = TrajectoryTable::new(&time, &points, &[false; 6], TableEnd::Repeat, "test").unwrap();
+            parameters.trajectory = Trajectory::table(Arc::new(table), 0.0);
+        }
+        let tag = if on_table { "alloc-table" } else { "alloc" };
+        let fmu = Unpacked::export_with(robot, text, unit, TaskSpace::Pose, parameters, tag);
+        let slave = fmu.instantiate(&format!("{tag}-{unit}"));
         slave.initialize(0.0);
         let (inputs, values, outputs) = hot_path(&fmu, unit, n, 6, &q);
         let mut out = vec![0.0; outputs.len()];

@@ -180,13 +180,16 @@ fn sections(p: &LoopParameters) -> BTreeMap<UnitKind, BTreeMap<String, Start>> {
 fn refusal_with(p: &LoopParameters, unit: UnitKind, name: &str, value: Start) -> String {
     let mut values = sections(p);
     values.get_mut(&unit).unwrap().insert(name.into(), value);
-    LoopParameters::from_unit_values(&values, 2, 2).unwrap_err()
+    LoopParameters::from_unit_values(&values, 2, 2, None).unwrap_err()
 }
 
 #[test]
 fn loop_parameters_read_back_from_the_units_start_values() {
     let p = parameters();
-    assert_eq!(LoopParameters::from_unit_values(&sections(&p), 2, 2).unwrap(), p);
+    assert_eq!(
+        LoopParameters::from_unit_values(&sections(&p), 2, 2, None).unwrap(),
+        p
+    );
 }
 
 #[test]
@@ -200,7 +203,7 @@ fn unit_values_that_do_not_fit_are_named() {
 
     let mut missing = sections(&p);
     missing.get_mut(&UnitKind::PiDrive).unwrap().remove("xi0[2]");
-    let e = LoopParameters::from_unit_values(&missing, 2, 2).unwrap_err();
+    let e = LoopParameters::from_unit_values(&missing, 2, 2, None).unwrap_err();
     assert_eq!(e, "PiDrive has no xi0[2] (xi0 has 2 entries)");
 
     let e = refusal_with(&p, UnitKind::DrivenManipulator, "kp[1]", Start::Real(1.0));

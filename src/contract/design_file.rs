@@ -9,9 +9,16 @@ use super::loop_parameters::{LOOP_UNITS, LoopParameters};
 use super::signals::{CIRCLE_AXIS1, CIRCLE_AXIS2, SHAPE};
 use super::unit_kind::UnitKind;
 use super::variables::Start;
+use crate::control::trajectory::Shape;
+use crate::control::trajectory_table::TrajectoryTable;
 use crate::kinematics::TaskSpace;
 use crate::model::Robot;
 use serde_json::{Map, Value, json};
+use std::sync::Arc;
+
+/// The Trajectory section's entry holding a table's samples (task coordinates, time
+/// from the first sample), which are no FMU start values.
+const TABLE_KEY: &str = "table";
 use std::collections::BTreeMap;
 use std::fmt;
 
@@ -126,12 +133,18 @@ impl DesignFile {
         out.insert("tip".into(), json!(self.target.tip));
         out.insert("task".into(), json!(self.target.task));
         for unit in LOOP_UNITS {
-            let section: Map<String, Value> = self
+            let mut section: Map<String, Value> = self
                 .parameters
                 .unit_values(unit)
                 .iter()
                 .map(|(name, value)| (name.clone(), json_value(value)))
                 .collect();
+            if let (UnitKind::Trajectory, Shape::Table(table)) = (unit, &self.parameters.trajectory.shape) {
+                section.insert(
+                    TABLE_KEY.into(),
+                    serde_json::to_value(&**table).expect("a table serializes"),
+                );
+            }
             out.insert(unit.to_string(), Value::Object(section));
         }
         if let Some(guarantee) = &self.guarantee {
@@ -174,6 +187,7 @@ impl DesignFile {
             return Err("a design is a JSON object".into());
         };
         let mut sections = BTreeMap::new();
+        let mut table = None;
         for (key, section) in &object {
             if [
                 "robot",
@@ -199,6 +213,12 @@ impl DesignFile {
             };
             let mut parsed = BTreeMap::new();
             for (name, value) in values {
+                if *unit == UnitKind::Trajectory && name == TABLE_KEY {
+                    let samples: TrajectoryTable = serde_json::from_value(value.clone())
+                        .map_err(|e| format!("{key}.{TABLE_KEY}: {e}"))?;
+                    table = Some(Arc::new(samples));
+                    continue;
+                }
                 let integer = *unit == UnitKind::Trajectory
                     && [SHAPE.name, CIRCLE_AXIS1.name, CIRCLE_AXIS2.name].contains(&name.as_str());
                 let value = start_value(value, integer).ok_or_else(|| {
@@ -211,7 +231,7 @@ impl DesignFile {
             }
             sections.insert(*unit, parsed);
         }
-        let parameters = LoopParameters::from_unit_values(&sections, n, m)?;
+        let parameters = LoopParameters::from_unit_values(&sections, n, m, table)?;
         let guarantee = match object.get("guarantee") {
             None | Some(Value::Null) => None,
             Some(g) => Some(serde_json::from_value(g.clone()).map_err(|e| format!("\"guarantee\": {e}"))?),

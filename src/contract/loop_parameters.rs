@@ -10,8 +10,10 @@ use super::signals::{
 use super::unit_kind::UnitKind;
 use super::variables::Start;
 use crate::control::trajectory::{Shape, Trajectory};
+use crate::control::trajectory_table::TrajectoryTable;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
+use std::sync::Arc;
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct LoopParameters {
@@ -100,13 +102,15 @@ impl LoopParameters {
     }
 
     /// Reads the parameters back from per-unit start values as [`LoopParameters::unit_values`]
-    /// writes them, for n joints and m task coordinates. Every value must be there,
+    /// writes them, for n joints and m task coordinates; `table` holds the samples of a
+    /// table trajectory (Trajectory.shape = 3), which are no start values. Every value must be there,
     /// and nothing else; the DrivenManipulator must agree with the PiDrive and the
     /// Manipulator (one loop has one drive and one start state).
     pub fn from_unit_values(
         values: &BTreeMap<UnitKind, BTreeMap<String, Start>>,
         n: usize,
         m: usize,
+        table: Option<Arc<TrajectoryTable>>,
     ) -> Result<Self, String> {
         let reals = |unit: UnitKind, name: &str, len: usize| -> Result<Vec<f64>, String> {
             (1..=len)
@@ -119,7 +123,7 @@ impl LoopParameters {
                 )
                 .collect()
         };
-        let trajectory = trajectory_from_values(values.get(&UnitKind::Trajectory), m)?;
+        let trajectory = trajectory_from_values(values.get(&UnitKind::Trajectory), m, table)?;
         let parameters = LoopParameters {
             q0: reals(UnitKind::Manipulator, Q0.name, n)?,
             qd0: reals(UnitKind::Manipulator, QD0.name, n)?,
@@ -202,7 +206,11 @@ fn trajectory_values(trajectory: &Trajectory) -> Vec<(String, Start)> {
     out
 }
 
-fn trajectory_from_values(values: Option<&BTreeMap<String, Start>>, m: usize) -> Result<Trajectory, String> {
+fn trajectory_from_values(
+    values: Option<&BTreeMap<String, Start>>,
+    m: usize,
+    table: Option<Arc<TrajectoryTable>>,
+) -> Result<Trajectory, String> {
     let empty = BTreeMap::new();
     let values = values.unwrap_or(&empty);
     let real = |name: &str| match values.get(name) {
@@ -241,11 +249,20 @@ fn trajectory_from_values(values: Option<&BTreeMap<String, Start>>, m: usize) ->
         QUINTIC => Shape::Quintic {
             duration: real(DURATION.name)?,
         },
-        TABLE => {
-            return Err(format!(
-                "Trajectory.shape = {TABLE} (table): a table's samples are not start values; give the table to the export (--trajectory-table FILE)"
-            ));
-        }
+        TABLE => match table {
+            Some(table) if table.first().len() == m => Shape::Table(table),
+            Some(table) => {
+                return Err(format!(
+                    "the Trajectory's table has {} coordinates; the task has m = {m}",
+                    table.first().len()
+                ));
+            }
+            None => {
+                return Err(format!(
+                    "Trajectory.shape = {TABLE} (table), but the Trajectory has no table of samples (write the design with `robofmu tune --trajectory table=FILE --params-out`)"
+                ));
+            }
+        },
         other => {
             return Err(format!(
                 "Trajectory.shape = {other} is not 0 (constant), 1 (circle) or 2 (quintic)"

@@ -4,7 +4,7 @@
 #![allow(dead_code)]
 
 use robofmu::Robot;
-use robofmu::contract::{ExportSettings, UnitKind, identifier};
+use robofmu::contract::{ExportSettings, LoopParameters, UnitKind, identifier};
 use robofmu::defaults::loop_defaults;
 use robofmu::fmi2::types::{CallbackFunctions, Component, ComponentEnvironment, FmiString, FmuState, Status};
 use robofmu::fmi2::*;
@@ -100,10 +100,22 @@ impl Unpacked {
     }
 
     pub fn export(robot: &Robot, urdf: &str, unit: UnitKind, task: TaskSpace, tag: &str) -> Unpacked {
+        let parameters = loop_defaults(robot, task, None, 1e-3).unwrap().parameters;
+        Unpacked::export_with(robot, urdf, unit, task, parameters, tag)
+    }
+
+    /// [`Unpacked::export`] with the loop's parameters given.
+    pub fn export_with(
+        robot: &Robot,
+        urdf: &str,
+        unit: UnitKind,
+        task: TaskSpace,
+        parameters: LoopParameters,
+        tag: &str,
+    ) -> Unpacked {
         let root = std::env::temp_dir().join(format!("robofmu-test-{}-{tag}-{unit}", std::process::id()));
         // These FMUs run in-process through the rlib's C API, so the archived
         // library is a stand-in (`cargo test` does not build the cdylib).
-        let parameters = loop_defaults(robot, task, None, 1e-3).unwrap().parameters;
         let settings = ExportSettings::new(unit, &identifier(&robot.name), robot, urdf, task, parameters);
         let library = PlatformLibrary {
             platform: "linux64",
