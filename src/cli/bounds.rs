@@ -35,8 +35,10 @@ pub struct RegionArgs {
     /// Desired trajectory as the Trajectory FMU's parameters, e.g.
     /// "shape=circle;x0=0.45,0.1,0.5;radius=0.05;period=4;axes=1,2" (keys shape
     /// constant|circle|quintic, x0, x1, radius, period, axes (1-based), t_start, duration,
-    /// ramp), or `default`: the circle `robofmu export` makes, from its start
-    /// configuration (--q0, or the one export chooses).
+    /// ramp), `default`: the circle `robofmu export` makes, from its start
+    /// configuration (--q0, or the one export chooses), or `table=FILE` (`;end=repeat`):
+    /// the table `robofmu export --trajectory-table FILE` follows, from the start it
+    /// takes.
     #[arg(long, value_name = "SPEC")]
     pub trajectory: String,
     /// Tube radius rho about the trajectory (task units: m, rad).
