@@ -9,6 +9,8 @@ use common::fmu::{Slave, Unpacked, assert_logged, log_of, vrs};
 use common::repo_path;
 use robofmu::Robot;
 use robofmu::contract::UnitKind;
+use robofmu::control::trajectory::Trajectory;
+use robofmu::control::trajectory_table::{TableEnd, TrajectoryTable};
 use robofmu::fmi2::types::Status;
 use robofmu::kinematics::TaskSpace;
 use sha2::{Digest, Sha256};
@@ -356,4 +358,61 @@ fn resources_of_another_robot_or_unit_are_refused_naming_the_file() {
         "swapped-unit",
         "resources/export.json does not belong to this FMU",
     );
+}
+
+/// A table trajectory's samples are checked when the FMU loads them from export.json
+/// (the GUID check comes after, so the message says what is wrong with them), and
+/// shape 3 on an FMU exported without a table is refused at initialization.
+#[test]
+fn a_bad_table_in_the_resources_and_a_missing_table_are_refused() {
+    let path = repo_path("robots/ur5.urdf");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let robot = Robot::load(&path, None).unwrap();
+    let mut parameters = robofmu::defaults::loop_defaults(&robot, TaskSpace::Pose, None, 1e-3)
+        .unwrap()
+        .parameters;
+    let x0 = parameters.trajectory.x0.clone();
+    let points: Vec<Vec<f64>> = [0.0, 0.01, 0.02]
+        .iter()
+        .map(|d| x0.iter().map(|x| x + d).collect())
+        .collect();
+    let table = TrajectoryTable::new(&[0.0, 1.0, 2.0], &points, &[false; 6], TableEnd::Hold, "t").unwrap();
+    parameters.trajectory = Trajectory::table(std::sync::Arc::new(table), 0.0);
+    let fmu = Unpacked::export_with(
+        &robot,
+        &text,
+        UnitKind::Trajectory,
+        TaskSpace::Pose,
+        parameters,
+        "bad-table",
+    );
+    let settings = fmu.dir.join("resources/export.json");
+    let mut json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&settings).unwrap()).unwrap();
+    json["parameters"]["trajectory"]["time"][2] = serde_json::json!(1.0);
+    std::fs::write(&settings, json.to_string()).unwrap();
+    assert!(instantiate_fails(&fmu, "bad-table"));
+    assert_logged(
+        "bad-table",
+        "resources/export.json is corrupt: the trajectory table: sample 3 has time 1 s",
+    );
+
+    let circle = ur5(UnitKind::Trajectory, "no-table");
+    let slave = circle.instantiate("no-table");
+    let (shape, table_code) = (circle.vr("shape"), robofmu::contract::signals::TABLE);
+    // SAFETY: one value reference and one value.
+    unsafe {
+        assert_eq!(
+            robofmu::fmi2::fmi2SetupExperiment(slave.c, 0, 0.0, 0.0, 0, 0.0),
+            Status::Ok
+        );
+        assert_eq!(robofmu::fmi2::fmi2EnterInitializationMode(slave.c), Status::Ok);
+        let status = robofmu::fmi2::fmi2SetInteger(slave.c, &shape, 1, &table_code);
+        let exit = robofmu::fmi2::fmi2ExitInitializationMode(slave.c);
+        assert!(
+            status == Status::Error || exit == Status::Error,
+            "{status:?} {exit:?}"
+        );
+    }
+    assert_logged("no-table", "this FMU was exported without a table");
 }

@@ -214,7 +214,7 @@ fn unit_values_that_do_not_fit_are_named() {
 
     let e = refusal_with(&p, UnitKind::Trajectory, "shape", Start::Integer(7));
     assert!(
-        e.contains("Trajectory.shape = 7 is not 0 (constant), 1 (circle) or 2 (quintic)"),
+        e.contains("Trajectory.shape = 7 is not 0 (constant), 1 (circle), 2 (quintic) or 3 (table)"),
         "{e}"
     );
 }

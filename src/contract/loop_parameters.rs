@@ -265,7 +265,7 @@ fn trajectory_from_values(
         },
         other => {
             return Err(format!(
-                "Trajectory.shape = {other} is not 0 (constant), 1 (circle) or 2 (quintic)"
+                "Trajectory.shape = {other} is not 0 (constant), 1 (circle), 2 (quintic) or 3 (table)"
             ));
         }
     };
