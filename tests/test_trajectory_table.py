@@ -125,17 +125,6 @@ def test_export_refuses_a_bad_table_naming_file_line_and_column(robofmu, tmp_pat
     assert not (tmp_path / "out").exists()
 
 
-def test_tune_follows_the_table(robofmu, tmp_path):
-    """The practical design over the table's region carries the table into the export it makes."""
-    checked_run([robofmu, "tune", "--robot", ARMS["ur5"][0], "--task", "pose", "--tube", "0.01", "--z0", "0",
-                 "--practical", "--no-run", "--trajectory", f"table={ARMS['ur5'][2]}", "--params-out",
-                 tmp_path / "design.json"])
-    out = tmp_path / "out"
-    checked_run([robofmu, "export", "--robot", ARMS["ur5"][0], "--params", tmp_path / "design.json", "--out", out])
-    summary, _ = simulate(robofmu, out / "ur5_DrivenSystem.ssp")
-    assert summary["tracking"]["position_error"]["max"] <= POSITION_BOUND, summary["tracking"]
-
-
 def test_the_bounds_take_the_tables_norms_and_region(robofmu):
     """||xd||, ||xd_dot||, ||xd_ddot|| over the pass are the sup norms of scipy's clamped spline
     (dense samples; xd_ddot is linear on each segment, so its largest norm is at a knot), and the

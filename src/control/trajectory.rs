@@ -3,7 +3,7 @@
 //! x0 -> x1 (zero velocity and acceleration at both ends), or a table's spline.
 //! Motion starts at t_start.
 
-use super::trajectory_table::{TableEnd, TrajectoryTable};
+use super::trajectory_table::TrajectoryTable;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 use std::sync::Arc;
@@ -177,24 +177,14 @@ impl Trajectory {
     /// The instants after t_start where xd''' jumps while xd, xd_dot and xd_ddot stay
     /// continuous: the end of a circle's ramp and of a move. A rate of something built
     /// from xd_ddot has two one-sided values there.
-    /// A table's spline has a piecewise constant xd''' that jumps at every knot, and
-    /// a held one's xd_ddot steps to zero at both ends (listed too: a rate of
-    /// something built from it has two one-sided values there as well).
+    /// A table's spline has a piecewise constant xd''' that jumps at every knot (listed
+    /// over the first pass, the one the tuning looks at), and a held one's xd_ddot steps
+    /// to zero at both ends, which are knots too.
     pub fn jerk_jumps(&self) -> Vec<f64> {
         match self.shape {
             Shape::Circle { ramp, .. } if ramp > 0.0 => vec![self.t_start + ramp],
             Shape::Quintic { duration } => vec![self.t_start + duration],
-            Shape::Table(ref table) => {
-                let knots = table.spline().knots();
-                let passes = match table.end() {
-                    TableEnd::Hold => 1,
-                    TableEnd::Repeat => 2,
-                };
-                (0..passes)
-                    .flat_map(|p| knots.iter().map(move |k| k + p as f64 * knots[knots.len() - 1]))
-                    .map(|k| self.t_start + k)
-                    .collect()
-            }
+            Shape::Table(ref table) => table.spline().knots().iter().map(|k| self.t_start + k).collect(),
             Shape::Circle { .. } | Shape::Constant => Vec::new(),
         }
     }

@@ -222,18 +222,17 @@ pub fn read_table(
     let names: Vec<&str> = header.split(',').map(str::trim).collect();
     let task_names: Vec<&str> = (0..task.dim()).map(|j| task.coordinate_name(j)).collect();
     let numbered: Vec<String> = (1..=robot.dof()).map(|i| format!("q{i}")).collect();
+    let numbered_names: Vec<&str> = numbered.iter().map(String::as_str).collect();
     let joint_names: Vec<&str> = robot.joints.iter().map(|j| j.name.as_str()).collect();
     let columns = if names[1..] == task_names[..] {
         TableColumns::Task
-    } else if names[1..] == numbered.iter().map(String::as_str).collect::<Vec<_>>()[..]
-        || names[1..] == joint_names[..]
-    {
+    } else if names[1..] == numbered_names[..] || names[1..] == joint_names[..] {
         TableColumns::Joints
     } else {
         return Err(format!(
             "{file} line {header_line}: the header is '{header}'; expected time,{} (the {task} task's coordinates), time,{} or time,{} (the joints, base to tip)",
             task_names.join(","),
-            numbered.join(","),
+            numbered_names.join(","),
             joint_names.join(",")
         ));
     };
