@@ -41,7 +41,8 @@ pub struct TuneArgs {
     /// Manipulator pair stays inside its step limit, and --practical runs the loop at it.
     #[arg(long, value_name = "H", default_value_t = 1e-3)]
     step: f64,
-    /// Stop time of --practical's closed-loop run [default: the ramp and two turns].
+    /// Stop time of --practical's closed-loop run [default: the ramp and two turns of a circle;
+    /// a table's duration and 1 s, two passes of a repeated one].
     #[arg(long, value_name = "T", requires = "practical")]
     stop: Option<f64>,
     /// Do not run the closed loop (--practical).

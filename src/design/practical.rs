@@ -225,7 +225,7 @@ pub fn practical(
 
 impl Practical {
     /// Exports the closed loop with `library` into a temporary folder and runs its System
-    /// natively (Gauss-Seidel) at `step` up to `stop` (default: the ramp and two turns).
+    /// natively (Gauss-Seidel) at `step` up to `stop` (default: [`default_stop_time`]).
     pub fn run_closed_loop(
         &mut self,
         input: &DesignInput,
