@@ -28,6 +28,7 @@ fn tuning(c: &mut Criterion) {
             tube_radius: case.tube,
             sampling: Sampling::default(),
             gains: GainChoice::Search { c_target: None },
+            first_bounds: None,
         };
         group.bench_function(format!("tune_search/{name}"), |b| {
             b.iter(|| tune(black_box(&problem), &mut Silent).unwrap())

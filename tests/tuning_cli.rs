@@ -51,14 +51,6 @@ fn bounds_json_names_every_bound_and_where_it_was_found() {
     args.push("--json");
     let out = robofmu(&args);
     let json = json_of(&out);
-    // No progress bar when stdout is not a terminal: stderr holds only the notes.
-    assert!(
-        stderr(&out)
-            .lines()
-            .all(|line| line.starts_with("robofmu: note: ")),
-        "{}",
-        stderr(&out)
-    );
     for key in [
         "lambda_min_M",
         "lambda_max_M",
@@ -235,6 +227,84 @@ fn tuning_a_redundant_arm_prints_the_caveat() {
             "gamma",
         ],
     );
+}
+
+/// The stage lines of a run's stderr (`robofmu: <command>: <stage> ... done in 1.2 s`),
+/// checked to be all there is besides the notes and, after a failure, the error.
+#[track_caller]
+fn stage_lines(out: &Output, command: &str) -> Vec<String> {
+    let text = stderr(out);
+    let stage = format!("robofmu: {command}: ");
+    let mut stages = Vec::new();
+    for line in text.lines() {
+        if let Some(rest) = line.strip_prefix(&stage) {
+            let (_, verdict) = rest.rsplit_once(" ... ").unwrap_or_else(|| panic!("{line}"));
+            let seconds = verdict
+                .strip_prefix("done in ")
+                .or_else(|| verdict.strip_prefix("failed after "))
+                .and_then(|s| s.strip_suffix(" s"))
+                .unwrap_or_else(|| panic!("{line}"));
+            assert!(seconds.parse::<f64>().is_ok_and(|s| s >= 0.0), "{line}");
+            stages.push(rest.to_owned());
+        } else {
+            assert!(
+                line.starts_with("robofmu: note: ")
+                    || line.starts_with("robofmu: error: ")
+                    || !out.status.success(),
+                "{text}"
+            );
+        }
+    }
+    stages
+}
+
+#[test]
+fn long_commands_log_one_line_per_stage_when_stderr_is_not_a_terminal() {
+    let urdf = robot("cicese_2dof.urdf");
+    let mut bounds = cicese_args("bounds", &urdf);
+    bounds.push("--json");
+    let out = robofmu(&bounds);
+    // stdout is the JSON alone.
+    json_of(&out);
+    let stages = stage_lines(&out, "bounds");
+    assert_eq!(stages.len(), 2, "{stages:?}");
+    assert!(
+        stages[0].starts_with("bounds: sampling 4224 points of the tube of radius 0.05"),
+        "{stages:?}"
+    );
+    assert!(
+        stages[1].starts_with("bounds: local maxima from 24 starts"),
+        "{stages:?}"
+    );
+    assert!(stages.iter().all(|s| s.contains(" ... done in ")), "{stages:?}");
+
+    let mut tune = cicese_args("tune", &urdf);
+    tune.extend(["--z0", "0.001", "--search", "--json"]);
+    let out = robofmu(&tune);
+    json_of(&out);
+    let stages = stage_lines(&out, "tune");
+    assert!(
+        stages.iter().any(|s| s.starts_with("bounds: sampling")),
+        "{stages:?}"
+    );
+    assert!(
+        stages
+            .iter()
+            .any(|s| s.starts_with("certificate bounds: sampling")),
+        "{stages:?}"
+    );
+
+    // A failure ends its stage's line before the error.
+    let mut tune = cicese_args("tune", &urdf);
+    tune.extend(["--z0", "0.01"]);
+    let out = robofmu(&tune);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let stages = stage_lines(&out, "tune");
+    assert!(
+        stages.last().is_some_and(|s| s.contains(" ... failed after ")),
+        "{stages:?}"
+    );
+    assert!(out.stdout.is_empty());
 }
 
 #[test]

@@ -30,6 +30,7 @@ fn problem(case: &Case, z0: f64, gains: GainChoice) -> TuneProblem<'_> {
         tube_radius: case.tube,
         sampling: Sampling::default(),
         gains,
+        first_bounds: None,
     }
 }
 

@@ -2,7 +2,7 @@
 //! joint configurations a task visits. Also the region options `tune` and `certificate`
 //! share with it.
 
-use super::progress_bar::with_progress;
+use super::progress_bar::with_stages;
 use super::{Numbers, RobotArgs, fail, parse_vector, refuse};
 use robofmu::design::{DesignInput, InputError, bounds_json, bounds_table, merge};
 use robofmu::kinematics::TaskSpace;
@@ -74,7 +74,7 @@ pub fn run(args: &BoundsArgs) -> ExitCode {
         Ok(input) => input,
         Err(e) => return refuse(e),
     };
-    let bounds = with_progress(|progress| {
+    let bounds = with_stages("bounds", |progress| {
         region_bounds(
             &input.robot,
             input.space,

@@ -3,7 +3,7 @@
 //! bounds at given gains and the least gamma for a target c.
 
 use super::bounds::RegionArgs;
-use super::progress_bar::with_progress;
+use super::progress_bar::with_stages;
 use super::{Numbers, USAGE_ERROR, fail, parse_vector, positive, refuse};
 use robofmu::design::{CertificateRequest, FREE_JOINT_BOX, RegionCertificate, merge};
 use robofmu::tuning::certificate::GainPattern;
@@ -102,7 +102,9 @@ pub fn run(args: &CertificateArgs) -> ExitCode {
         z0: args.z0,
         target: args.c,
     };
-    let certificate = with_progress(|progress| RegionCertificate::compute(&input, &request, progress));
+    let certificate = with_stages("certificate", |progress| {
+        RegionCertificate::compute(&input, &request, progress)
+    });
     let certificate = match certificate {
         Ok(certificate) => certificate,
         Err(e) => return fail(e, 1),

@@ -7,6 +7,7 @@ pub mod info;
 pub mod inspect;
 pub mod progress_bar;
 pub mod simulate;
+pub mod stage_log;
 pub mod tune;
 pub mod validate;
 

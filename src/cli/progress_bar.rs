@@ -1,12 +1,13 @@
 //! A progress bar on stderr for the long computations.
 
+use super::stage_log::StageLog;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use robofmu::progress::Progress;
 use std::io::IsTerminal;
 use std::time::{Duration, Instant};
 
-/// A progress bar on stderr, shown only when stdout is a terminal and the run has
-/// taken more than a second (quick runs and scripts see nothing).
+/// A progress bar on stderr, shown only when `interactive` and the run has taken more
+/// than a second (quick runs see nothing).
 struct TerminalProgress {
     bar: ProgressBar,
     started: Instant,
@@ -18,11 +19,27 @@ const SHOW_AFTER: Duration = Duration::from_secs(1);
 
 /// Runs `work` with a progress bar, cleared when it is done.
 pub fn with_progress<T>(work: impl FnOnce(&mut dyn Progress) -> T) -> T {
-    work(&mut TerminalProgress::new())
+    work(&mut TerminalProgress::new(std::io::stdout().is_terminal()))
+}
+
+/// Runs `command`'s `work` with a progress bar when stderr is a terminal, else with one
+/// line per stage on stderr ([`StageLog`]): a long run is never silent, and stdout
+/// stays the result alone.
+pub fn with_stages<T, E>(
+    command: &'static str,
+    work: impl FnOnce(&mut dyn Progress) -> Result<T, E>,
+) -> Result<T, E> {
+    if std::io::stderr().is_terminal() {
+        return work(&mut TerminalProgress::new(true));
+    }
+    let mut log = StageLog::new(command);
+    let result = work(&mut log);
+    log.finish(result.is_ok());
+    result
 }
 
 impl TerminalProgress {
-    fn new() -> Self {
+    fn new(interactive: bool) -> Self {
         let bar = ProgressBar::hidden();
         bar.set_style(
             ProgressStyle::with_template("{msg} [{bar:30}] {percent}% ({elapsed})")
@@ -32,7 +49,7 @@ impl TerminalProgress {
         TerminalProgress {
             bar,
             started: Instant::now(),
-            interactive: std::io::stdout().is_terminal(),
+            interactive,
             visible: false,
         }
     }

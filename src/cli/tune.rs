@@ -2,7 +2,7 @@
 //! paper's tuning procedure, corrected as the README lists, inside a self-consistency loop).
 
 use super::bounds::RegionArgs;
-use super::progress_bar::with_progress;
+use super::progress_bar::with_stages;
 use super::{fail, positive, refuse};
 use robofmu::contract::DesignFile;
 use robofmu::design::{
@@ -103,7 +103,7 @@ pub fn run(args: &TuneArgs) -> ExitCode {
             theta: args.theta,
         })
     };
-    let tuned = with_progress(|progress| tune_paper(&input, z0, gains, progress));
+    let tuned = with_stages("tune", |progress| tune_paper(&input, z0, gains, progress));
     let tuned = match tuned {
         Ok(tuned) => tuned,
         Err(e) => {
@@ -117,7 +117,7 @@ pub fn run(args: &TuneArgs) -> ExitCode {
             return fail(message, 1);
         }
     }
-    let certificate = with_progress(|progress| paper_certificate(&input, &tuned, z0, progress));
+    let certificate = with_stages("tune", |progress| paper_certificate(&input, &tuned, z0, progress));
     let limits = DriveLimits::of(&input.robot, &tuned, args.bandwidth);
     if args.json {
         let mut out = args.region.json_head(&input);
@@ -154,20 +154,19 @@ pub fn run(args: &TuneArgs) -> ExitCode {
 }
 
 fn run_practical(args: &TuneArgs, input: &DesignInput) -> ExitCode {
-    let design = with_progress(|progress| {
-        practical(input, args.z0.unwrap_or(0.0), args.step, args.bandwidth, progress)
+    let design = with_stages("tune", |progress| {
+        let mut design = practical(input, args.z0.unwrap_or(0.0), args.step, args.bandwidth, progress)?;
+        if !args.no_run {
+            linux_library(args.library.as_deref())
+                .and_then(|library| design.run_closed_loop(input, args.step, args.stop, library, progress))
+                .map_err(|message| format!("the closed-loop run: {message}"))?;
+        }
+        Ok::<_, String>(design)
     });
-    let mut design = match design {
+    let design = match design {
         Ok(design) => design,
         Err(message) => return fail(message, 1),
     };
-    if !args.no_run {
-        let ran = linux_library(args.library.as_deref())
-            .and_then(|library| design.run_closed_loop(input, args.step, args.stop, library));
-        if let Err(message) = ran {
-            return fail(format!("the closed-loop run: {message}"), 1);
-        }
-    }
     if let Some(path) = &args.params_out
         && let Err(message) = write_design(path, &design.design_file(input))
     {

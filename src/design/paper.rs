@@ -34,6 +34,7 @@ pub fn tune_paper(
         tube_radius: input.tube,
         sampling: Sampling::default(),
         gains,
+        first_bounds: None,
     };
     tune(&problem, progress)
 }

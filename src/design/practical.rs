@@ -23,7 +23,7 @@ use crate::defaults::{DriveDefaults, IntegralRule, StepLimits, drive_defaults};
 use crate::dynamics::gravity;
 use crate::master::{self, Scheme, Tracking};
 use crate::package::{ClosedLoopExport, PlatformLibrary};
-use crate::progress::{Progress, Silent};
+use crate::progress::Progress;
 use crate::tuning::certificate::GainPattern;
 use crate::tuning::{
     GainChoice, Region, Sampling, TuneError, TuneProblem, Tuned, ki_max, lambda1_paper, nominal_peak_torque,
@@ -164,6 +164,7 @@ pub fn practical(
                 task_gain,
                 theta: THETA,
             },
+            first_bounds: Some(&bounds),
         };
         tune(&problem, progress)
     };
@@ -232,7 +233,9 @@ impl Practical {
         step: f64,
         stop: Option<f64>,
         library: PlatformLibrary,
+        progress: &mut dyn Progress,
     ) -> Result<(), String> {
+        progress.begin("exporting the closed loop", 1);
         let folder = tempfile::tempdir().map_err(|e| format!("cannot make a temporary folder: {e}"))?;
         let name = identifier(&input.robot.name);
         let stop = stop.unwrap_or_else(|| default_stop_time(&self.parameters));
@@ -260,7 +263,7 @@ impl Practical {
             settle: None,
             strict: false,
         };
-        let report = master::simulate(&request, &mut Silent)?;
+        let report = master::simulate(&request, progress)?;
         let tracking = report
             .tracking
             .ok_or("the exported system has no closed-loop annotation")?;

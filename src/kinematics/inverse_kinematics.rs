@@ -85,6 +85,7 @@ pub fn task_error(space: TaskSpace, target: &[f64], x: &DVector<f64>, error: &mu
 /// [`InverseKinematics::follow`] moves the target in short straight steps from h(seed),
 /// so that the solution is the one connected to the seed (continuation), not a
 /// different branch (elbow up/down) Newton's method may jump to.
+#[derive(Clone)]
 pub struct InverseKinematics {
     pub task: TaskKinematics,
     error: DVector<f64>,

@@ -142,6 +142,7 @@ impl RegionFigures for ConfigurationFigures {
 }
 
 /// The paper's figures of a region point.
+#[derive(Clone)]
 struct PaperFigures {
     evaluator: FigureEvaluator,
     radius: f64,
@@ -185,19 +186,11 @@ pub fn region_bounds(
 ) -> Result<RegionBounds, RegionError> {
     let mut ws = Workspace::new(robot);
     let region = Region::new(robot, &mut ws, space, trajectory, radius, q0, sampling.times)?;
-    let mut source = PaperFigures {
+    let source = PaperFigures {
         evaluator: FigureEvaluator::new(space, robot),
         radius,
     };
-    let explored = explore(
-        robot,
-        region,
-        ws,
-        &FreeJoints::NONE,
-        sampling,
-        &mut source,
-        progress,
-    )?;
+    let explored = explore(robot, region, ws, &FreeJoints::NONE, sampling, source, progress)?;
     let extreme = |figure: Figure, value: fn(&ConfigurationFigures) -> f64| {
         let sample = &explored.best[FIGURES.iter().position(|&f| f == figure).expect("listed")];
         Extreme {

@@ -44,6 +44,7 @@ impl ConfigurationFigures {
 ///   d^2 x / dq_k dq_j, read from the drift (dJ/dt) qd = sum_kj h_kj qd_k qd_j by
 ///   polarisation: h_kk = drift(e_k), 2 h_kj = drift(e_k + e_j) - h_kk - h_jj. Exact, no
 ///   finite differences.
+#[derive(Clone)]
 pub struct FigureEvaluator {
     task: TaskKinematics,
     direction: Vec<f64>,

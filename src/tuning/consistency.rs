@@ -116,6 +116,9 @@ pub struct TuneProblem<'a> {
     pub tube_radius: f64,
     pub sampling: Sampling,
     pub gains: GainChoice,
+    /// The bounds of the first tube, when the caller has them already (computed for this
+    /// robot, task, trajectory, q0 and sampling): its round does not compute them again.
+    pub first_bounds: Option<&'a RegionBounds>,
 }
 
 /// One pass of the loop: the tube tried and the sigma it gave (None: it failed).
@@ -227,15 +230,20 @@ pub fn tune(problem: &TuneProblem, progress: &mut dyn Progress) -> Result<Tuned,
     let mut radius = problem.tube_radius;
     let mut needed_for = None;
     for _ in 0..MAX_ROUNDS {
-        let bounds = match region_bounds(
-            problem.robot,
-            problem.space,
-            problem.trajectory,
-            radius,
-            &problem.q0,
-            &problem.sampling,
-            progress,
-        ) {
+        let known = problem.first_bounds.filter(|known| known.tube_radius == radius);
+        let computed = match known {
+            Some(known) => Ok(known.clone()),
+            None => region_bounds(
+                problem.robot,
+                problem.space,
+                problem.trajectory,
+                radius,
+                &problem.q0,
+                &problem.sampling,
+                progress,
+            ),
+        };
+        let bounds = match computed {
             Ok(bounds) => bounds,
             Err(error) => {
                 return give_up(rounds, radius, consistent, |rounds| TuneError::Region {

@@ -8,6 +8,7 @@ mod configuration_figures;
 mod consistency;
 mod halton;
 mod nominal_torque;
+mod parallel_map;
 mod procedure;
 mod region;
 mod region_search;

@@ -101,6 +101,7 @@ impl std::error::Error for RegionError {}
 /// trajectory, on the IK branch connected to q0. It is explored through its
 /// parametrisation (t, offset) -> q: IK of xd(t) + offset by continuation from a
 /// nearby configuration, so that every point it gives satisfies the region constraint.
+#[derive(Clone)]
 pub struct Region<'a> {
     pub space: TaskSpace,
     pub trajectory: &'a Trajectory,
@@ -195,10 +196,13 @@ impl<'a> Region<'a> {
         let mut q = seed.q.clone();
         let target = std::mem::take(&mut self.target);
         let solved = self.ik.follow(robot, ws, &target, &mut q, CONTINUATION_STEP);
-        if solved.is_err() {
-            out_of_reach(robot, self.space, &target, t, offset)?;
-        }
+        let reach = match solved {
+            Ok(_) => Ok(()),
+            Err(_) => out_of_reach(robot, self.space, &target, t, offset),
+        };
+        // Given back before any return, so that the region serves the next point.
         self.target = target;
+        reach?;
         solved.map_err(|e| ik_failure(t, offset.to_vec(), self.radius, e))?;
         Ok(RegionPoint {
             t,

@@ -1,4 +1,5 @@
 use super::halton::{HaltonBall, halton_point};
+use super::parallel_map::{parallel_map, worker_count};
 use super::region::{Region, RegionError, RegionPoint};
 use crate::model::Robot;
 use crate::progress::Progress;
@@ -83,19 +84,20 @@ pub struct Explored<F> {
     pub evaluated: usize,
 }
 
-struct Explorer<'a, 'r, S: FigureSource> {
+/// One thread's buffers for evaluating region points: every point is a function of its
+/// (t, offset, free offset) and the seed it is followed from alone.
+#[derive(Clone)]
+struct Evaluator<'a, 'r, S> {
     robot: &'a Robot,
     region: Region<'r>,
     ws: Workspace,
-    source: &'a mut S,
+    source: S,
     free: &'a FreeJoints,
     /// The free joints' positions at the centre (inverse kinematics keeps them).
     free_centre: Vec<f64>,
-    best: Vec<Sample<S::Figures>>,
-    evaluated: usize,
 }
 
-impl<S: FigureSource> Explorer<'_, '_, S> {
+impl<S: FigureSource> Evaluator<'_, '_, S> {
     /// The region point h(q) = xd(t) + offset, followed from `seed`, with the free
     /// joints at their centre plus `free_offset`, and its figures.
     fn sample(
@@ -118,41 +120,45 @@ impl<S: FigureSource> Explorer<'_, '_, S> {
         free_offset: Vec<f64>,
     ) -> Result<Sample<S::Figures>, RegionError> {
         let figures = self.source.evaluate(self.robot, &mut self.ws, &point)?;
-        let sample = Sample {
+        Ok(Sample {
             point,
             free_offset,
             figures,
-        };
-        self.evaluated += 1;
-        if self.best.is_empty() {
-            self.best = vec![sample.clone(); S::Figures::COUNT];
+        })
+    }
+
+    /// A centre of the region and its planned (offset, free offset) samples, in order.
+    fn sample_about(
+        &mut self,
+        centre: &RegionPoint,
+        planned: &[(Vec<f64>, Vec<f64>)],
+    ) -> Result<Vec<Sample<S::Figures>>, RegionError> {
+        let mut samples = Vec::with_capacity(1 + planned.len());
+        samples.push(self.evaluate(centre.clone(), vec![0.0; self.free.joints.len()])?);
+        for (offset, free_offset) in planned {
+            samples.push(self.sample(centre.t, offset, free_offset, centre)?);
         }
-        for (k, best) in self.best.iter_mut().enumerate() {
-            if sample.figures.score(k) > best.figures.score(k) {
-                *best = sample.clone();
-            }
-        }
-        Ok(sample)
+        Ok(samples)
     }
 
     /// Coordinate ascent of figure `k` in (t, offset, free offset) from `start`: first
     /// improving move of +-dt, +-du or +-dw along one coordinate (the offset projected
     /// back into the tube, the free offset clamped into its box), steps halved when no
-    /// move helps or after [`MOVES_PER_STEP`] moves.
+    /// move helps or after [`MOVES_PER_STEP`] moves. Returns every sample it tried, in order.
     fn climb(
         &mut self,
         k: usize,
-        start: Sample<S::Figures>,
+        start: &Sample<S::Figures>,
         time_step: f64,
         halvings: usize,
-        progress: &mut dyn Progress,
-    ) -> Result<(), RegionError> {
+    ) -> Result<Vec<Sample<S::Figures>>, RegionError> {
         let (t0, t1) = self.region.pass();
         let radius = self.region.radius;
         let free_radius = self.free.radius;
         let m = start.point.offset.len();
         let w = start.free_offset.len();
-        let mut current = start;
+        let mut tried = Vec::new();
+        let mut current = start.clone();
         let (mut dt, mut du, mut dw) = (time_step, radius / 2.0, free_radius / 2.0);
         for _ in 0..halvings {
             for _ in 0..MOVES_PER_STEP {
@@ -178,9 +184,10 @@ impl<S: FigureSource> Explorer<'_, '_, S> {
                             continue;
                         }
                         let candidate = self.sample(t, &offset, &free_offset, &current.point)?;
-                        progress.advance(1);
-                        if candidate.figures.score(k) > current.figures.score(k) {
-                            current = candidate;
+                        let better = candidate.figures.score(k) > current.figures.score(k);
+                        tried.push(candidate);
+                        if better {
+                            current = tried.last().expect("just pushed").clone();
                             moved = true;
                             break 'coordinates;
                         }
@@ -194,7 +201,34 @@ impl<S: FigureSource> Explorer<'_, '_, S> {
             du /= 2.0;
             dw /= 2.0;
         }
-        Ok(())
+        Ok(tried)
+    }
+}
+
+/// The best sample of every figure so far (the first of equals) and how many were seen.
+struct Best<F> {
+    best: Vec<Sample<F>>,
+    evaluated: usize,
+}
+
+impl<F: RegionFigures> Best<F> {
+    fn record(&mut self, sample: &Sample<F>) {
+        self.evaluated += 1;
+        if self.best.is_empty() {
+            self.best = vec![sample.clone(); F::COUNT];
+        }
+        for (k, best) in self.best.iter_mut().enumerate() {
+            if sample.figures.score(k) > best.figures.score(k) {
+                *best = sample.clone();
+            }
+        }
+    }
+
+    /// Records the samples of each item in order.
+    fn record_all(&mut self, items: Vec<Vec<Sample<F>>>) -> Vec<Sample<F>> {
+        let all: Vec<Sample<F>> = items.into_iter().flatten().collect();
+        all.iter().for_each(|sample| self.record(sample));
+        all
     }
 }
 
@@ -205,95 +239,137 @@ impl<S: FigureSource> Explorer<'_, '_, S> {
 /// (t, offset, free offset) parametrisation from its best samples at different
 /// instants, so that every point tried is in the region. Each result is a figure of a
 /// configuration in the region: the largest found, a local maximum, not a guaranteed
-/// supremum.
-pub fn explore<S: FigureSource>(
+/// supremum. The instants' samples, and then the ascents, run on every core
+/// ([`parallel_map`]) and are folded in the order one thread would take them, so the
+/// result does not depend on the number of cores.
+pub fn explore<S: FigureSource + Clone + Send>(
     robot: &Robot,
     region: Region,
     ws: Workspace,
     free: &FreeJoints,
     sampling: &Sampling,
-    source: &mut S,
+    source: S,
     progress: &mut dyn Progress,
-) -> Result<Explored<S::Figures>, RegionError> {
+) -> Result<Explored<S::Figures>, RegionError>
+where
+    S::Figures: Send + Sync,
+{
     let centres = region.centre.clone();
     let (t0, t1) = region.pass();
     let radius = region.radius;
     let m = centres[0].offset.len();
     let w = free.joints.len();
-    let mut explorer = Explorer {
+    let evaluator = Evaluator {
         robot,
         region,
         ws,
         source,
         free,
         free_centre: free.joints.iter().map(|&j| centres[0].q[j]).collect(),
+    };
+    let mut workers = vec![evaluator; worker_count()];
+    let mut best = Best {
         best: Vec::new(),
         evaluated: 0,
     };
-    let climb_budget = S::Figures::COUNT
-        * sampling.climb_starts
-        * sampling.climb_halvings
-        * MOVES_PER_STEP
-        * 2
-        * (m + w + 1);
-    let dense = centres.len() * (1 + sampling.offsets_per_time);
-    progress.begin(
-        &format!("{} over the tube of radius {radius:.6}", S::NAME),
-        (dense + climb_budget) as u64,
-    );
 
-    let mut samples = Vec::with_capacity(dense);
-    let mut ball = HaltonBall::new();
-    let mut unit = vec![0.0; m];
-    // The free offsets take the Halton coordinates after the tube's (other primes).
-    let mut cube = vec![0.0; m + w];
-    let mut free_offset = vec![0.0; w];
-    let mut free_index = 0;
-    for centre in &centres {
-        samples.push(explorer.evaluate(centre.clone(), vec![0.0; w])?);
-        for k in 0..sampling.offsets_per_time {
-            ball.next_point(&mut unit);
-            let norm = unit.iter().map(|u| u * u).sum::<f64>().sqrt();
-            // Extremes often sit on the tube's surface: every other offset goes there.
-            let scale = if k % 2 == 0 && norm > 0.0 {
-                radius / norm
-            } else {
-                radius
-            };
-            let offset: Vec<f64> = unit.iter().map(|u| u * scale).collect();
-            if w > 0 {
-                free_index += 1;
-                halton_point(free_index, &mut cube);
-                free_offset.copy_from_slice(&cube[m..]);
-                free_offset.iter_mut().for_each(|u| *u = 2.0 * *u - 1.0);
-                // And on the box's surface every other pair of samples.
-                let largest = free_offset.iter().fold(0.0f64, |a, u| a.max(u.abs()));
-                let scale = if (k / 2) % 2 == 0 && largest > 0.0 {
-                    free.radius / largest
-                } else {
-                    free.radius
-                };
-                free_offset.iter_mut().for_each(|u| *u *= scale);
-            }
-            samples.push(explorer.sample(centre.t, &offset, &free_offset, centre)?);
-        }
-        progress.advance(1 + sampling.offsets_per_time as u64);
-    }
+    let planned = planned_offsets(centres.len(), m, free, sampling, radius);
+    let per_centre = 1 + sampling.offsets_per_time;
+    progress.begin(
+        &format!(
+            "{}: sampling {} points of the tube of radius {radius:.6}",
+            S::NAME,
+            centres.len() * per_centre
+        ),
+        (centres.len() * per_centre) as u64,
+    );
+    let sampled = parallel_map(
+        &mut workers,
+        centres.len(),
+        |worker, i| worker.sample_about(&centres[i], &planned[i]),
+        |_| per_centre as u64,
+        progress,
+    )?;
+    let samples = best.record_all(sampled);
 
     let time_step = if centres.len() > 1 {
         (t1 - t0) / (centres.len() - 1) as f64
     } else {
         0.0
     };
-    for k in 0..S::Figures::COUNT {
-        for start in starts(&samples, k, sampling.climb_starts) {
-            explorer.climb(k, start.clone(), time_step, sampling.climb_halvings, progress)?;
-        }
-    }
+    let climbs: Vec<(usize, &Sample<S::Figures>)> = (0..S::Figures::COUNT)
+        .flat_map(|k| {
+            starts(&samples, k, sampling.climb_starts)
+                .into_iter()
+                .map(move |s| (k, s))
+        })
+        .collect();
+    let climb_budget = climbs.len() * sampling.climb_halvings * MOVES_PER_STEP * 2 * (m + w + 1);
+    progress.begin(
+        &format!("{}: local maxima from {} starts", S::NAME, climbs.len()),
+        climb_budget as u64,
+    );
+    let climbed = parallel_map(
+        &mut workers,
+        climbs.len(),
+        |worker, i| worker.climb(climbs[i].0, climbs[i].1, time_step, sampling.climb_halvings),
+        |tried| tried.len() as u64,
+        progress,
+    )?;
+    best.record_all(climbed);
     Ok(Explored {
-        best: explorer.best,
-        evaluated: explorer.evaluated,
+        best: best.best,
+        evaluated: best.evaluated,
     })
+}
+
+/// The (offset, free offset) of each instant's samples, in the Halton order: every other
+/// offset on the tube's surface, where extremes often sit, and the free offsets on their
+/// box's surface every other pair.
+fn planned_offsets(
+    instants: usize,
+    m: usize,
+    free: &FreeJoints,
+    sampling: &Sampling,
+    radius: f64,
+) -> Vec<Vec<(Vec<f64>, Vec<f64>)>> {
+    let w = free.joints.len();
+    let mut ball = HaltonBall::new();
+    let mut unit = vec![0.0; m];
+    // The free offsets take the Halton coordinates after the tube's (other primes).
+    let mut cube = vec![0.0; m + w];
+    let mut free_offset = vec![0.0; w];
+    let mut free_index = 0;
+    (0..instants)
+        .map(|_| {
+            (0..sampling.offsets_per_time)
+                .map(|k| {
+                    ball.next_point(&mut unit);
+                    let norm = unit.iter().map(|u| u * u).sum::<f64>().sqrt();
+                    let scale = if k % 2 == 0 && norm > 0.0 {
+                        radius / norm
+                    } else {
+                        radius
+                    };
+                    let offset: Vec<f64> = unit.iter().map(|u| u * scale).collect();
+                    if w > 0 {
+                        free_index += 1;
+                        halton_point(free_index, &mut cube);
+                        free_offset.copy_from_slice(&cube[m..]);
+                        free_offset.iter_mut().for_each(|u| *u = 2.0 * *u - 1.0);
+                        let largest = free_offset.iter().fold(0.0f64, |a, u| a.max(u.abs()));
+                        let scale = if (k / 2) % 2 == 0 && largest > 0.0 {
+                            free.radius / largest
+                        } else {
+                            free.radius
+                        };
+                        free_offset.iter_mut().for_each(|u| *u *= scale);
+                    }
+                    (offset, free_offset.clone())
+                })
+                .collect()
+        })
+        .collect()
 }
 
 /// The `count` best samples of figure `k` at different instants (distinct maxima are

@@ -93,6 +93,7 @@ impl RegionFigures for CertificateFigures {
     }
 }
 
+#[derive(Clone)]
 struct CertificateSource<'a> {
     evaluator: CertificateFigureEvaluator,
     trajectory: &'a Trajectory,
@@ -199,12 +200,12 @@ pub fn certificate_bounds(
             };
         }
     }
-    let mut source = CertificateSource {
+    let source = CertificateSource {
         evaluator: CertificateFigureEvaluator::new(space, robot, task_gain, &free.joints),
         trajectory,
         radius,
     };
-    let explored = explore(robot, region, ws, &free, sampling, &mut source, progress)?;
+    let explored = explore(robot, region, ws, &free, sampling, source, progress)?;
     let extremes: Vec<Extreme> = (0..Bound::COUNT)
         .map(|k| {
             let sample = &explored.best[k];

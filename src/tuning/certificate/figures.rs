@@ -276,6 +276,7 @@ fn torque_split(
 }
 
 /// Evaluates [`CertificateFigures`] at region points.
+#[derive(Clone)]
 pub struct CertificateFigureEvaluator {
     motion: IdealMotion,
     /// For p(t, q) at the points the central differences need.

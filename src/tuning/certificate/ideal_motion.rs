@@ -29,6 +29,7 @@ pub enum MotionSingularity {
 /// ```text
 /// d(J^+)/dq_k = -J^+ (dJ/dq_k) J^+ + (I - J^+ J) (dJ/dq_k)^T (J J^T)^-1.
 /// ```
+#[derive(Clone)]
 pub struct IdealMotion {
     task: TaskKinematics,
     /// k of K = k I.
