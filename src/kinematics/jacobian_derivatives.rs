@@ -7,7 +7,8 @@ use nalgebra::DMatrix;
 /// `derivatives` (one per joint). Column j of dJ/dq_k is the Hessian
 /// h_kj = d^2 x / dq_k dq_j, read from the drift (dJ/dt) u = sum_kj h_kj u_k u_j by
 /// polarisation: h_kk = drift(e_k), 2 h_kj = drift(e_k + e_j) - h_kk - h_jj. Exact, no
-/// finite differences; `task` is left evaluated at q with the last direction.
+/// finite differences, and one forward kinematics for all the drifts; `task` is left
+/// evaluated at q (x and J) with the last direction's drift.
 pub fn jacobian_derivatives(
     task: &mut TaskKinematics,
     robot: &Robot,
@@ -18,9 +19,10 @@ pub fn jacobian_derivatives(
     let n = robot.dof();
     assert_eq!(derivatives.len(), n, "one derivative per joint");
     let mut direction = vec![0.0; n];
+    task.compute_at_rest(robot, ws, q)?;
     for k in 0..n {
         direction[k] = 1.0;
-        task.compute(robot, ws, q, &direction)?;
+        task.compute_drift(ws, &direction);
         direction[k] = 0.0;
         derivatives[k].set_column(k, &task.drift);
     }
@@ -28,7 +30,7 @@ pub fn jacobian_derivatives(
         for j in k + 1..n {
             direction[k] = 1.0;
             direction[j] = 1.0;
-            task.compute(robot, ws, q, &direction)?;
+            task.compute_drift(ws, &direction);
             direction[k] = 0.0;
             direction[j] = 0.0;
             let h = (&task.drift - derivatives[k].column(k) - derivatives[j].column(j)) * 0.5;

@@ -138,6 +138,14 @@ impl TaskKinematics {
     ) -> Result<(), RpySingularity> {
         assert_eq!(qd.len(), robot.dof(), "qd has one entry per joint");
         self.compute_at_rest(robot, ws, q)?;
+        self.compute_drift(ws, qd);
+        Ok(())
+    }
+
+    /// dJ/dt qd at the configuration [`TaskKinematics::compute_at_rest`] evaluated last,
+    /// whose axes and tip `ws` still holds (and which was not singular): the drift for
+    /// many qd at one q without the forward kinematics again.
+    pub fn compute_drift(&mut self, ws: &Workspace, qd: &[f64]) {
         let p = ws.tip_placement.translation;
 
         // Tip velocity and classical acceleration at qdd = 0, from the world-frame
@@ -155,7 +163,7 @@ impl TaskKinematics {
             self.drift[r] = tip_acceleration[k];
         }
         if self.space != TaskSpace::Pose {
-            return Ok(());
+            return;
         }
         let (sp, cp) = libm::sincos(self.x[4]);
         let (sy, cy) = libm::sincos(self.x[5]);
@@ -177,7 +185,6 @@ impl TaskKinematics {
         );
         let drift = e_inv * a.ang + e_inv_rate * omega;
         self.drift.fixed_rows_mut::<3>(3).copy_from(&drift);
-        Ok(())
     }
 
     /// Evaluates x(q) and J(q) at rest: dJ/dt qd = 0 for qd = 0, without the velocity

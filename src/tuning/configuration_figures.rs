@@ -90,9 +90,10 @@ impl FigureEvaluator {
         let singular_squared = jacobian_gram.symmetric_eigenvalues();
 
         self.hessian_gram.fill(0.0);
+        // Every drift below is at this q, whose kinematics `ws` keeps.
         for k in 0..n {
             self.set_direction(&[k]);
-            self.task.compute(robot, ws, q, &self.direction)?;
+            self.task.compute_drift(ws, &self.direction);
             self.hessian_diagonal[k].copy_from(&self.task.drift);
             let h = &self.hessian_diagonal[k];
             self.hessian_gram.ger(1.0, h, h, 1.0);
@@ -100,7 +101,7 @@ impl FigureEvaluator {
         for k in 0..n {
             for j in k + 1..n {
                 self.set_direction(&[k, j]);
-                self.task.compute(robot, ws, q, &self.direction)?;
+                self.task.compute_drift(ws, &self.direction);
                 self.polarised.copy_from(&self.task.drift);
                 self.polarised -= &self.hessian_diagonal[k];
                 self.polarised -= &self.hessian_diagonal[j];

@@ -84,10 +84,8 @@ impl IdealMotion {
         let (xd, xd_dot, xd_ddot) = trajectory.at(t);
         self.xd_dot.copy_from_slice(&xd_dot);
         self.xd_ddot.copy_from_slice(&xd_ddot);
+        // It leaves x(q) and J(q) in `self.task`.
         jacobian_derivatives(&mut self.task, robot, ws, q, &mut self.jacobian_derivatives)
-            .map_err(MotionSingularity::Rpy)?;
-        self.task
-            .compute_at_rest(robot, ws, q)
             .map_err(MotionSingularity::Rpy)?;
         task_error(self.task.space, &xd, &self.task.x, &mut self.task_error);
         self.jacobian.copy_from(&self.task.jacobian);
