@@ -48,6 +48,8 @@ pub struct IdealMotion {
     pub pseudo_inverse_derivatives: Vec<DMatrix<f64>>,
     /// g(q).
     pub gravity: DVector<f64>,
+    /// Products of d(J^+)/dq_k's formula, kept between calls.
+    scratch: [DMatrix<f64>; 4],
 }
 
 impl IdealMotion {
@@ -66,6 +68,12 @@ impl IdealMotion {
             jacobian_derivatives: vec![DMatrix::zeros(m, n); n],
             pseudo_inverse_derivatives: vec![DMatrix::zeros(n, m); n],
             gravity: DVector::zeros(n),
+            scratch: [
+                DMatrix::zeros(n, n),
+                DMatrix::zeros(n, m),
+                DMatrix::zeros(n, m),
+                DMatrix::zeros(n, m),
+            ],
         }
     }
 
@@ -98,13 +106,20 @@ impl IdealMotion {
             .inverse();
         self.pseudo_inverse = j.transpose() * &gram_inverse;
         let null_projector = DMatrix::identity(n, n) - &self.pseudo_inverse * j;
+        let [product, transposed, projected, rate] = &mut self.scratch;
         for (dj, djp) in self
             .jacobian_derivatives
             .iter()
             .zip(self.pseudo_inverse_derivatives.iter_mut())
         {
-            *djp = -(&self.pseudo_inverse * dj * &self.pseudo_inverse)
-                + &null_projector * dj.transpose() * &gram_inverse;
+            // djp = -(J^+ dJ J^+) + (I - J^+ J) dJ^T (J J^T)^-1, the same products as
+            // written so, into buffers.
+            self.pseudo_inverse.mul_to(dj, product);
+            product.mul_to(&self.pseudo_inverse, djp);
+            dj.transpose_to(transposed);
+            null_projector.mul_to(transposed, projected);
+            projected.mul_to(&gram_inverse, rate);
+            djp.zip_apply(rate, |d, r| *d = -*d + r);
         }
         self.gravity.copy_from(gravity(robot, ws, q));
         Ok(())
@@ -113,10 +128,11 @@ impl IdealMotion {
     /// dJ^+\[u\] = sum_k u_k d(J^+)/dq_k (n x m).
     pub fn pseudo_inverse_rate(&self, u: &DVector<f64>) -> DMatrix<f64> {
         let (n, m) = self.pseudo_inverse.shape();
-        self.pseudo_inverse_derivatives
-            .iter()
-            .zip(u.iter())
-            .fold(DMatrix::zeros(n, m), |sum, (djp, &uk)| sum + djp * uk)
+        let mut sum = DMatrix::zeros(n, m);
+        for (djp, &uk) in self.pseudo_inverse_derivatives.iter().zip(u.iter()) {
+            sum.zip_apply(djp, |s, d| *s += d * uk);
+        }
+        sum
     }
 
     /// (vd, a0) for the task error x.
