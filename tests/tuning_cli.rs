@@ -269,7 +269,7 @@ fn long_commands_log_one_line_per_stage_when_stderr_is_not_a_terminal() {
     let stages = stage_lines(&out, "bounds");
     assert_eq!(stages.len(), 2, "{stages:?}");
     assert!(
-        stages[0].starts_with("bounds: sampling 4224 points of the tube of radius 0.05"),
+        stages[0].starts_with("bounds: sampling 4224 points, tube 0.05"),
         "{stages:?}"
     );
     assert!(

@@ -6,8 +6,9 @@ use robofmu::progress::Progress;
 use std::io::IsTerminal;
 use std::time::{Duration, Instant};
 
-/// A progress bar on stderr, shown only when `interactive` and the run has taken more
-/// than a second (quick runs see nothing).
+/// A progress bar on stderr, as wide as the terminal leaves beside the stage's name,
+/// shown only when `interactive` and the run has taken more than a second (quick runs
+/// see nothing).
 struct TerminalProgress {
     bar: ProgressBar,
     started: Instant,
@@ -42,7 +43,7 @@ impl TerminalProgress {
     fn new(interactive: bool) -> Self {
         let bar = ProgressBar::hidden();
         bar.set_style(
-            ProgressStyle::with_template("{msg} [{bar:30}] {percent}% ({elapsed})")
+            ProgressStyle::with_template("{msg} [{wide_bar}] {percent}% ({elapsed})")
                 .expect("the template is valid")
                 .progress_chars("=> "),
         );

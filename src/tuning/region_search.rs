@@ -277,7 +277,7 @@ where
     let per_centre = 1 + sampling.offsets_per_time;
     progress.begin(
         &format!(
-            "{}: sampling {} points of the tube of radius {radius:.6}",
+            "{}: sampling {} points, tube {radius:.6}",
             S::NAME,
             centres.len() * per_centre
         ),
