@@ -44,6 +44,7 @@ impl ConfigurationFigures {
 ///   d^2 x / dq_k dq_j, read from the drift (dJ/dt) qd = sum_kj h_kj qd_k qd_j by
 ///   polarisation: h_kk = drift(e_k), 2 h_kj = drift(e_k + e_j) - h_kk - h_jj. Exact, no
 ///   finite differences.
+#[derive(Clone)]
 pub struct FigureEvaluator {
     task: TaskKinematics,
     direction: Vec<f64>,
@@ -89,9 +90,10 @@ impl FigureEvaluator {
         let singular_squared = jacobian_gram.symmetric_eigenvalues();
 
         self.hessian_gram.fill(0.0);
+        // Every drift below is at this q, whose kinematics `ws` keeps.
         for k in 0..n {
             self.set_direction(&[k]);
-            self.task.compute(robot, ws, q, &self.direction)?;
+            self.task.compute_drift(ws, &self.direction);
             self.hessian_diagonal[k].copy_from(&self.task.drift);
             let h = &self.hessian_diagonal[k];
             self.hessian_gram.ger(1.0, h, h, 1.0);
@@ -99,7 +101,7 @@ impl FigureEvaluator {
         for k in 0..n {
             for j in k + 1..n {
                 self.set_direction(&[k, j]);
-                self.task.compute(robot, ws, q, &self.direction)?;
+                self.task.compute_drift(ws, &self.direction);
                 self.polarised.copy_from(&self.task.drift);
                 self.polarised -= &self.hessian_diagonal[k];
                 self.polarised -= &self.hessian_diagonal[j];
