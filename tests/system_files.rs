@@ -7,8 +7,8 @@ use robofmu::contract::{
 use robofmu::control::trajectory::Trajectory;
 use robofmu::ssp::{
     ClosedLoop, Component, Connection, Connector, ConnectorKind, Experiment, LinearTransformation, Parameter,
-    ParameterSet, Role, Signal, SystemDescription, read_parameter_set, read_system, write_parameter_set,
-    write_system,
+    ParameterBinding, ParameterSet, Role, Signal, SystemDescription, UnitDefinition, read_parameter_set,
+    read_system, write_parameter_set, write_system,
 };
 use std::collections::BTreeMap;
 
@@ -60,13 +60,13 @@ fn a_system_description_reads_back_as_written() {
                         unit: Some("N.m".into()),
                     },
                 ],
-                parameter_sets: vec!["resources/Plant.ssv".into()],
+                parameter_bindings: vec![ParameterBinding::file("resources/Plant.ssv")],
             },
             Component {
                 name: "Drive".into(),
                 source: "resources/drive.fmu".into(),
                 connectors: vec![],
-                parameter_sets: vec![],
+                parameter_bindings: vec![],
             },
         ],
         connections: vec![Connection {
@@ -78,6 +78,7 @@ fn a_system_description_reads_back_as_written() {
                 factor: 2.5,
                 offset: -0.125,
             }),
+            suppress_unit_conversion: true,
         }],
         experiment: Experiment {
             start_time: 0.0,
@@ -99,6 +100,7 @@ fn a_system_description_reads_back_as_written() {
                 z0: 5e-3,
             }),
         }),
+        units: Vec::new(),
     };
     let text = write_system(&system).unwrap();
     // libcosim matches the prefixes literally and needs the step in the OSP annotation.
@@ -108,10 +110,28 @@ fn a_system_description_reads_back_as_written() {
         "<ssc:Real unit=\"rad\"",
         "<osp:FixedStepAlgorithm baseStepSize=\"0.001\"",
         "<ssc:LinearTransformation factor=\"2.5\" offset=\"-0.125\"",
+        "suppressUnitConversion=\"true\"",
     ] {
         assert!(text.contains(needle), "no {needle} in\n{text}");
     }
-    assert_eq!(read_system(&text, "test.ssd").unwrap(), system);
+    // The units used are defined in SI base units.
+    let units = vec![
+        unit("N.m", [1, 2, -2, 0, 0, 0, 0, 0]),
+        unit("rad", [0, 0, 0, 0, 0, 0, 0, 1]),
+    ];
+    assert_eq!(
+        read_system(&text, "test.ssd").unwrap(),
+        SystemDescription { units, ..system }
+    );
+}
+
+fn unit(name: &str, exponents: [i32; 8]) -> UnitDefinition {
+    UnitDefinition {
+        name: name.into(),
+        exponents,
+        factor: 1.0,
+        offset: 0.0,
+    }
 }
 
 #[test]
@@ -140,6 +160,7 @@ fn a_parameter_set_reads_back_as_written_infinities_included() {
                 unit: None,
             },
         ],
+        units: Vec::new(),
     };
     let text = write_parameter_set(&set).unwrap();
     assert!(
@@ -150,7 +171,14 @@ fn a_parameter_set_reads_back_as_written_infinities_included() {
         text.contains("<ssc:Unit name=\"N.m.s/rad\">"),
         "units used are defined:\n{text}"
     );
-    assert_eq!(read_parameter_set(&text, "test.ssv").unwrap(), set);
+    let units = vec![
+        unit("N.m", [1, 2, -2, 0, 0, 0, 0, 0]),
+        unit("N.m.s/rad", [1, 2, -1, 0, 0, 0, 0, -1]),
+    ];
+    assert_eq!(
+        read_parameter_set(&text, "test.ssv").unwrap(),
+        ParameterSet { units, ..set }
+    );
 }
 
 #[test]
@@ -162,6 +190,7 @@ fn a_unit_without_an_si_definition_is_refused() {
             value: Start::Real(1.0),
             unit: Some("furlong".into()),
         }],
+        units: Vec::new(),
     };
     assert_eq!(
         write_parameter_set(&set).unwrap_err(),

@@ -3,7 +3,7 @@
 use super::progress_bar::with_progress;
 use super::{USAGE_ERROR, fail};
 use robofmu::design::read_design;
-use robofmu::master::{Extremes, Report, Request, Scheme, plot, simulate};
+use robofmu::master::{Extremes, Report, Request, Scheme, SimulateError, plot, simulate};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -92,7 +92,8 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
     let report = with_progress(|progress| simulate(&request, progress));
     let report = match report {
         Ok(report) => report,
-        Err(message) => return fail(message, 1),
+        Err(SimulateError::Usage(message)) => return fail(message, USAGE_ERROR),
+        Err(SimulateError::Failed(message)) => return fail(message, 1),
     };
     for message in report.broken_loops.iter().chain(&report.warnings) {
         eprintln!("robofmu: warning: {message}");

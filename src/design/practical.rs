@@ -260,7 +260,7 @@ impl Practical {
             settle: None,
             strict: false,
         };
-        let report = master::simulate(&request, &mut Silent)?;
+        let report = master::simulate(&request, &mut Silent).map_err(|e| e.to_string())?;
         let tracking = report
             .tracking
             .ok_or("the exported system has no closed-loop annotation")?;

@@ -3,6 +3,7 @@
 //! dependencies, which the `fmi` crate's schema does not keep).
 
 use crate::contract::{ExportSettings, SETTINGS_FILE};
+use crate::ssp::{UnitDefinition, read_unit_definitions};
 use crate::xml_tree::{Element, parse_xml};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
@@ -35,6 +36,8 @@ pub struct Variable {
 pub struct Model {
     pub variables: Vec<Variable>,
     by_name: HashMap<String, usize>,
+    /// The UnitDefinitions of the model description.
+    pub units: Vec<UnitDefinition>,
     /// A robofmu FMU's export settings (what it is, for which robot).
     pub settings: Option<ExportSettings>,
 }
@@ -113,6 +116,7 @@ fn parse_model(xml: &str, at: &str) -> Result<Model, String> {
     Ok(Model {
         variables,
         by_name,
+        units: read_unit_definitions(&root, &format!("{at}: modelDescription.xml"))?,
         settings: None,
     })
 }
@@ -149,9 +153,10 @@ fn load_error(at: &str, error: fmi::Error) -> String {
 }
 
 impl Component {
-    /// Loads `fmu` as component `name` and instantiates it (logging on).
-    pub fn load(name: &str, fmu: &Path) -> Result<Component, String> {
-        let at = format!("component '{name}' ({})", fmu.display());
+    /// Loads `fmu` as component `name` and instantiates it (logging on); `shown` names
+    /// the FMU in messages.
+    pub fn load(name: &str, fmu: &Path, shown: &str) -> Result<Component, String> {
+        let at = format!("component '{name}' ({shown})");
         let import: Fmi2Import = fmi::import::from_path(fmu).map_err(|e| load_error(&at, e))?;
         let directory = fmi::traits::FmiImport::archive_path(&import).to_owned();
         let xml = std::fs::read_to_string(directory.join("modelDescription.xml"))

@@ -100,23 +100,51 @@ fn extra_variables(
     Ok(extras)
 }
 
-fn positive(value: f64, what: &str) -> Result<f64, String> {
+fn positive(value: f64, what: &str) -> Result<f64, SimulateError> {
     if value > 0.0 && value.is_finite() {
         Ok(value)
     } else {
-        Err(format!("{what} {value} must be a finite number > 0"))
+        Err(SimulateError::Usage(format!(
+            "{what} {value} must be a finite number > 0"
+        )))
+    }
+}
+
+/// Why a system did not run.
+#[derive(Debug)]
+pub enum SimulateError {
+    /// The request must change: a value out of range, an unknown variable, a file of
+    /// the wrong kind.
+    Usage(String),
+    /// The system could not be loaded or set up.
+    Failed(String),
+}
+
+impl From<String> for SimulateError {
+    fn from(message: String) -> Self {
+        SimulateError::Failed(message)
+    }
+}
+
+impl std::fmt::Display for SimulateError {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        match self {
+            SimulateError::Usage(message) | SimulateError::Failed(message) => f.write_str(message),
+        }
     }
 }
 
 /// Runs the system of `request`, telling `progress` how far it has got.
-pub fn simulate(request: &Request, progress: &mut dyn Progress) -> Result<Report, String> {
+pub fn simulate(request: &Request, progress: &mut dyn Progress) -> Result<Report, SimulateError> {
     log_capture::install();
     let mut system = system::load_system(request.system)?;
     let at = request.system.display().to_string();
     let experiment = system.description.experiment;
     let step = positive(
         request.step.or(experiment.step_size).ok_or_else(|| {
-            format!("{at} gives no step size (no OSP FixedStepAlgorithm annotation): give --step")
+            SimulateError::Usage(format!(
+                "{at} gives no step size (no OSP FixedStepAlgorithm annotation): give --step"
+            ))
         })?,
         "the step",
     )?;
@@ -124,11 +152,11 @@ pub fn simulate(request: &Request, progress: &mut dyn Progress) -> Result<Report
     let stop = request
         .stop
         .or(experiment.stop_time)
-        .ok_or_else(|| format!("{at} gives no stop time: give --stop"))?;
+        .ok_or_else(|| SimulateError::Usage(format!("{at} gives no stop time: give --stop")))?;
     if !(stop > start && stop.is_finite()) {
-        return Err(format!(
+        return Err(SimulateError::Usage(format!(
             "the stop time {stop} must be after the start time {start}"
-        ));
+        )));
     }
     // Communication points t_k = start + k h; the last one reaches stop within rounding.
     let steps = ((stop - start) / step - 1e-9).ceil().max(1.0) as usize;
@@ -136,13 +164,14 @@ pub fn simulate(request: &Request, progress: &mut dyn Progress) -> Result<Report
 
     let wiring = wiring::wire(&system.description, &system.components)?;
     let components = &mut system.components;
-    let mut assignments = parameters::from_parameter_files(components, &system.parameters)?;
+    let mut assignments =
+        parameters::from_bindings(components, &system.parameters, &system.description.units)?;
     let overrides = assignments.len();
     if let Some(design) = request.design {
         assignments.extend(parameters::from_design(components, design)?);
     }
     for setting in request.settings {
-        assignments.push(parameters::from_setting(components, setting)?);
+        assignments.push(parameters::from_setting(components, setting).map_err(SimulateError::Usage)?);
     }
     let integral_starts = drive_check::integral_starts(components, &assignments, overrides);
     assignments.extend(integral_starts);
@@ -174,7 +203,9 @@ pub fn simulate(request: &Request, progress: &mut dyn Progress) -> Result<Report
     let mut warnings = Vec::new();
     match drive_check::step_limit_violation(components, step, request.scheme) {
         Ok(None) => {}
-        Ok(Some(violation)) if request.strict => return Err(format!("{violation} (--strict)")),
+        Ok(Some(violation)) if request.strict => {
+            return Err(SimulateError::Failed(format!("{violation} (--strict)")));
+        }
         Ok(Some(violation)) => warnings.push(violation),
         Err(why) => warnings.push(format!(
             "the step limit of the drive gains was not checked: {why}"

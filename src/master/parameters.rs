@@ -1,11 +1,13 @@
-//! Values set before initialization: the components' .ssv files, a design's
-//! sections (for robofmu's units, checked against what the design was made for) and
-//! `--set COMPONENT.VARIABLE=VALUE`, in that order.
+//! Values set before initialization: the components' parameter bindings (in the
+//! variables' units), a design's sections (for robofmu's units, checked against what
+//! the design was made for) and `--set COMPONENT.VARIABLE=VALUE`, in that order.
 
 use super::component::{CallError, Component, ValueType};
+use super::system::BoundValues;
 use crate::contract::Start;
 use crate::contract::{DesignFile, DesignTarget};
-use crate::ssp::Parameter;
+use crate::model::{close_names, did_you_mean};
+use crate::ssp::{MappedParameter, UnitDefinition, find_unit, unit_conversion};
 
 /// Variable `variable` of component `component` gets `value`.
 pub struct Assignment {
@@ -16,23 +18,32 @@ pub struct Assignment {
     pub source: String,
 }
 
-/// Assignment of `value` to `name` of component c, checked against the variable's type.
+/// The index of variable `name` of component c.
+fn variable(components: &[Component], c: usize, name: &str, source: &str) -> Result<usize, String> {
+    let model = &components[c].model;
+    model.index(name).ok_or_else(|| {
+        format!(
+            "{source}: component '{}' has no variable '{name}'{}",
+            components[c].name,
+            did_you_mean(&close_names(
+                name,
+                model.variables.iter().map(|v| v.name.as_str())
+            ))
+        )
+    })
+}
+
+/// Assignment of `value` to variable k of component c, checked against its type.
 fn assignment(
     components: &[Component],
     c: usize,
-    name: &str,
+    variable: usize,
     value: Start,
     source: String,
 ) -> Result<Assignment, String> {
     let component = &components[c];
-    let variable = component.model.index(name).ok_or_else(|| {
-        format!(
-            "{source}: component '{}' has no variable '{name}'",
-            component.name
-        )
-    })?;
-    let value_type = component.model.variables[variable].value_type;
-    let value = match (value_type, value) {
+    let declared = &component.model.variables[variable];
+    let value = match (declared.value_type, value) {
         (ValueType::Real, Start::Real(x)) => Start::Real(x),
         (ValueType::Real, Start::Integer(k)) => Start::Real(k as f64),
         (ValueType::Integer, Start::Integer(k)) => Start::Integer(k),
@@ -42,8 +53,8 @@ fn assignment(
         (ValueType::Boolean, Start::Boolean(b)) => Start::Boolean(b),
         (value_type, value) => {
             return Err(format!(
-                "{source}: '{}.{name}' is {value_type:?}; {value:?} does not fit",
-                component.name
+                "{source}: '{}.{}' is {value_type:?}; {value:?} does not fit",
+                component.name, declared.name
             ));
         }
     };
@@ -55,16 +66,81 @@ fn assignment(
     })
 }
 
-/// The .ssv parameters of every component.
-pub fn from_parameter_files(
+/// The value of `p` for variable k of component c: through its mapping's
+/// transformation, or converted from its unit to the variable's. A unit is looked up
+/// in the values' definitions, then the SSD's, then the FMU's.
+fn bound_value(
+    component: &Component,
+    k: usize,
+    p: &MappedParameter,
+    units: [&[UnitDefinition]; 2],
+    at: &str,
+) -> Result<Start, String> {
+    let [values_units, system_units] = units;
+    let model = &component.model;
+    let conversion = match (&p.unit, &model.variables[k].unit) {
+        (Some(from), Some(to)) if from != to && !p.suppress_unit_conversion => {
+            let undefined = |unit: &str| {
+                format!(
+                    "{at}: the value is in '{from}' and '{}.{}' in '{to}'; unit '{unit}' is not defined (in the values' or the SSD's Units or the FMU's UnitDefinitions), so it cannot be converted",
+                    component.name, p.target
+                )
+            };
+            let from_unit = find_unit(from, &[values_units, system_units, &model.units])
+                .ok_or_else(|| undefined(from))?;
+            let to_unit =
+                find_unit(to, &[&model.units, system_units, values_units]).ok_or_else(|| undefined(to))?;
+            Some(
+                unit_conversion(from_unit, to_unit)
+                    .map_err(|e| format!("{at}: {e} (the unit of '{}.{}')", component.name, p.target))?,
+            )
+        }
+        _ => None,
+    };
+    let transformation = match (p.transformation, conversion) {
+        (Some(_), Some(_)) => {
+            return Err(format!(
+                "{at}: both a LinearTransformation and a unit conversion ('{}' -> '{}') would apply; give the mapping entry suppressUnitConversion=\"true\" for the transformation alone, or drop the transformation",
+                p.unit.as_deref().unwrap_or_default(),
+                model.variables[k].unit.as_deref().unwrap_or_default()
+            ));
+        }
+        (one, other) => one.or(other),
+    };
+    Ok(match (transformation, p.value) {
+        (None, value) => value,
+        (Some(t), Start::Real(x)) => Start::Real(t.apply(x)),
+        (Some(t), Start::Integer(n)) => Start::Real(t.apply(n as f64)),
+        (Some(_), Start::Boolean(_)) => {
+            return Err(format!(
+                "{at}: a Boolean value is neither transformed nor converted"
+            ));
+        }
+    })
+}
+
+/// The values of every component's parameter bindings; `system_units` are the SSD's.
+pub fn from_bindings(
     components: &[Component],
-    files: &[Vec<Parameter>],
+    bindings: &[Vec<BoundValues>],
+    system_units: &[UnitDefinition],
 ) -> Result<Vec<Assignment>, String> {
     let mut out = Vec::new();
-    for (c, parameters) in files.iter().enumerate() {
-        for p in parameters {
-            let source = format!("the parameter file of component '{}'", components[c].name);
-            out.push(assignment(components, c, &p.name, p.value, source)?);
+    for (c, bindings) in bindings.iter().enumerate() {
+        for binding in bindings {
+            for p in &binding.parameters {
+                let at = if p.source == p.target {
+                    format!("{}: parameter '{}'", binding.source, p.source)
+                } else {
+                    format!(
+                        "{}: parameter '{}' (mapped to '{}')",
+                        binding.source, p.source, p.target
+                    )
+                };
+                let k = variable(components, c, &p.target, &at)?;
+                let value = bound_value(&components[c], k, p, [&binding.units, system_units], &at)?;
+                out.push(assignment(components, c, k, value, binding.source.clone())?);
+            }
         }
     }
     Ok(out)
@@ -84,13 +160,9 @@ pub fn from_design(components: &[Component], design: &DesignFile) -> Result<Vec<
             .target
             .check_matches(&target, &format!("component '{}'", component.name))?;
         for (name, value) in design.parameters.unit_values(settings.unit) {
-            out.push(assignment(
-                components,
-                c,
-                &name,
-                value,
-                format!("the design's {} section", settings.unit),
-            )?);
+            let source = format!("the design's {} section", settings.unit);
+            let k = variable(components, c, &name, &source)?;
+            out.push(assignment(components, c, k, value, source)?);
         }
     }
     if out.is_empty() {
@@ -105,14 +177,15 @@ pub fn from_design(components: &[Component], design: &DesignFile) -> Result<Vec<
 pub fn from_setting(components: &[Component], text: &str) -> Result<Assignment, String> {
     let usage = || format!("--set {text}: expected COMPONENT.VARIABLE=VALUE, e.g. Rmrc.K[1]=5");
     let (target, value) = text.split_once('=').ok_or_else(usage)?;
-    let (component, variable) = target.split_once('.').ok_or_else(usage)?;
+    let (component, name) = target.split_once('.').ok_or_else(usage)?;
     let c = components
         .iter()
         .position(|k| k.name == component.trim())
         .ok_or_else(|| {
             let names: Vec<&str> = components.iter().map(|k| k.name.as_str()).collect();
             format!(
-                "--set {text}: there is no component '{component}'; the components are {}",
+                "--set {text}: there is no component '{component}'{}; the components are {}",
+                did_you_mean(&close_names(component.trim(), names.iter().copied())),
                 names.join(", ")
             )
         })?;
@@ -128,7 +201,9 @@ pub fn from_setting(components: &[Component], text: &str) -> Result<Assignment, 
                 )?),
             },
         };
-    assignment(components, c, variable.trim(), parsed, format!("--set {text}"))
+    let source = format!("--set {text}");
+    let k = variable(components, c, name.trim(), &source)?;
+    assignment(components, c, k, parsed, source)
 }
 
 /// Sets every assignment, each with its own call so that a refusal names the value.

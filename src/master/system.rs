@@ -1,77 +1,197 @@
 //! Opening a system: an .ssp archive (extracted to a temporary folder), a folder
 //! holding SystemStructure.ssd, or the .ssd itself; its components loaded and
-//! instantiated, its parameter files read.
+//! instantiated, the values of their parameter bindings (.ssv files or inline) read
+//! and named through their prefixes and mappings (.ssm files or inline).
 
+use super::SimulateError;
 use super::component::Component;
-use crate::ssp::{Parameter, SSD_FILE, SystemDescription, read_parameter_set, read_system};
+use crate::ssp::{
+    MappedParameter, MappingSource, ParameterValues, SSD_FILE, SystemDescription, UnitDefinition,
+    map_parameters, read_parameter_mapping, read_parameter_set, read_system,
+};
 use std::path::{Path, PathBuf};
+
+/// One binding's parameters under the names they set.
+pub struct BoundValues {
+    /// The binding, for messages.
+    pub source: String,
+    pub parameters: Vec<MappedParameter>,
+    /// The unit definitions of the values' parameter set.
+    pub units: Vec<UnitDefinition>,
+}
 
 pub struct LoadedSystem {
     pub description: SystemDescription,
     pub components: Vec<Component>,
-    /// Per component, the parameters of its .ssv files in binding order.
-    pub parameters: Vec<Vec<Parameter>>,
+    /// Per component, its bindings in order.
+    pub parameters: Vec<Vec<BoundValues>>,
     /// The extracted archive, deleted when the system is dropped (after the components).
     _extracted: Option<tempfile::TempDir>,
 }
 
-/// The folder the .ssd's relative paths start from, and the .ssd file.
-fn locate(path: &Path) -> Result<(Option<tempfile::TempDir>, PathBuf, PathBuf), String> {
+/// Where the system's files are, and how to name one of them in messages.
+struct Location {
+    extracted: Option<tempfile::TempDir>,
+    /// The folder the .ssd's relative paths start from.
+    base: PathBuf,
+    ssd: PathBuf,
+    /// The .ssp for an archive (its members are named inside it), else None.
+    archive: Option<String>,
+}
+
+impl Location {
+    /// `relative` (a path in the .ssd) as the user can find it.
+    fn name(&self, relative: &str) -> String {
+        match &self.archive {
+            Some(ssp) => format!("{ssp}: {relative}"),
+            None => self.base.join(relative).display().to_string(),
+        }
+    }
+
+    /// The text of `relative`, or why it cannot be read.
+    fn read(&self, relative: &str, what: &str) -> Result<String, String> {
+        let path = self.base.join(relative);
+        if !path.is_file() {
+            return Err(match &self.archive {
+                Some(ssp) => format!("{ssp} does not hold {relative}, the {what}"),
+                None => format!("{} does not exist, the {what}", path.display()),
+            });
+        }
+        std::fs::read_to_string(&path)
+            .map_err(|e| format!("{}: cannot read the {what}: {e}", self.name(relative)))
+    }
+}
+
+fn locate(path: &Path) -> Result<Location, SimulateError> {
+    let shown = path.display().to_string();
     if path.is_dir() {
-        return Ok((None, path.to_owned(), path.join(SSD_FILE)));
+        return Ok(Location {
+            extracted: None,
+            base: path.to_owned(),
+            ssd: path.join(SSD_FILE),
+            archive: None,
+        });
     }
     if path.extension().is_some_and(|e| e == "ssd") {
         let base = path.parent().map_or_else(|| PathBuf::from("."), Path::to_owned);
-        return Ok((None, base, path.to_owned()));
+        return Ok(Location {
+            extracted: None,
+            base,
+            ssd: path.to_owned(),
+            archive: None,
+        });
     }
-    let file = std::fs::File::open(path).map_err(|e| format!("{}: cannot open: {e}", path.display()))?;
+    let file = std::fs::File::open(path).map_err(|e| format!("{shown}: cannot open: {e}"))?;
     let mut archive = zip::ZipArchive::new(file).map_err(|e| {
-        format!(
-            "{}: not an .ssp (zip) archive, an .ssd or a folder: {e}",
-            path.display()
-        )
+        SimulateError::Usage(format!(
+            "{shown}: not an .ssp (zip) archive, an .ssd or a folder: {e}"
+        ))
     })?;
+    let holds = |name: &str| archive.index_for_name(name).is_some();
+    if !holds(SSD_FILE) {
+        return Err(SimulateError::Usage(if holds("modelDescription.xml") {
+            format!(
+                "{shown} is an FMU; simulate runs an SSP system of FMUs: give the .ssp that `robofmu export` wrote beside it ({}), or wrap the FMU in an .ssp whose {SSD_FILE} names it as a component",
+                systems_beside(path)
+            )
+        } else {
+            format!("{shown} holds no {SSD_FILE} at its root: it is not an SSP system")
+        }));
+    }
     let dir = tempfile::Builder::new()
         .prefix("robofmu-ssp")
         .tempdir()
         .map_err(|e| format!("cannot create a temporary folder: {e}"))?;
     archive
         .extract(dir.path())
-        .map_err(|e| format!("{}: cannot extract: {e}", path.display()))?;
-    let base = dir.path().to_owned();
-    let ssd = base.join(SSD_FILE);
-    Ok((Some(dir), base, ssd))
+        .map_err(|e| format!("{shown}: cannot extract: {e}"))?;
+    Ok(Location {
+        base: dir.path().to_owned(),
+        ssd: dir.path().join(SSD_FILE),
+        extracted: Some(dir),
+        archive: Some(shown),
+    })
 }
 
-pub fn load_system(path: &Path) -> Result<LoadedSystem, String> {
-    let (extracted, base, ssd) = locate(path)?;
-    let text = std::fs::read_to_string(&ssd)
-        .map_err(|e| format!("{}: cannot read {SSD_FILE}: {e}", path.display()))?;
-    let description = read_system(&text, &format!("{}: {SSD_FILE}", path.display()))?;
+/// The .ssp files in the folder of `path`, or export's names for them.
+fn systems_beside(path: &Path) -> String {
+    let folder = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let mut found: Vec<String> = std::fs::read_dir(folder)
+        .into_iter()
+        .flatten()
+        .flatten()
+        .map(|entry| entry.path())
+        .filter(|p| p.extension().is_some_and(|e| e == "ssp"))
+        .map(|p| p.display().to_string())
+        .collect();
+    found.sort();
+    if found.is_empty() {
+        "<name>_System.ssp or <name>_DrivenSystem.ssp".into()
+    } else {
+        found.join(", ")
+    }
+}
+
+pub fn load_system(path: &Path) -> Result<LoadedSystem, SimulateError> {
+    let location = locate(path)?;
+    let at = path.display().to_string();
+    let text =
+        std::fs::read_to_string(&location.ssd).map_err(|e| format!("{at}: cannot read {SSD_FILE}: {e}"))?;
+    let description = read_system(&text, &format!("{at}: {SSD_FILE}"))?;
     if description.components.is_empty() {
-        return Err(format!("{}: the system has no components", path.display()));
+        return Err(format!("{at}: the system has no components").into());
     }
     let mut components = Vec::new();
     let mut parameters = Vec::new();
     for c in &description.components {
-        components.push(Component::load(&c.name, &base.join(&c.source))?);
-        let mut values = Vec::new();
-        for source in &c.parameter_sets {
-            let file = base.join(source);
-            let text = std::fs::read_to_string(&file).map_err(|e| {
-                format!(
-                    "component '{}': cannot read its parameter file {source}: {e}",
-                    c.name
-                )
-            })?;
-            values.extend(read_parameter_set(&text, source)?.parameters);
+        let fmu = location.base.join(&c.source);
+        if !fmu.is_file() {
+            return Err(match &location.archive {
+                Some(ssp) => format!(
+                    "{ssp}: component '{}' is {}, which the archive does not hold",
+                    c.name, c.source
+                ),
+                None => format!("component '{}': {} does not exist", c.name, fmu.display()),
+            }
+            .into());
         }
-        parameters.push(values);
+        components.push(Component::load(&c.name, &fmu, &location.name(&c.source))?);
+        let mut bindings = Vec::new();
+        for binding in &c.parameter_bindings {
+            let (set, source) = match &binding.values {
+                ParameterValues::File(file) => {
+                    let text = location.read(file, &format!("parameter file of component '{}'", c.name))?;
+                    (
+                        read_parameter_set(&text, &location.name(file))?,
+                        location.name(file),
+                    )
+                }
+                ParameterValues::Inline(set) => (
+                    set.clone(),
+                    format!("the inline parameter values of component '{}'", c.name),
+                ),
+            };
+            let mapping = match &binding.mapping {
+                None => None,
+                Some(MappingSource::Inline(mapping)) => Some(mapping.clone()),
+                Some(MappingSource::File(file)) => {
+                    let text =
+                        location.read(file, &format!("parameter mapping of component '{}'", c.name))?;
+                    Some(read_parameter_mapping(&text, &location.name(file))?)
+                }
+            };
+            bindings.push(BoundValues {
+                parameters: map_parameters(&set, &binding.prefix, mapping.as_ref(), &source)?,
+                source,
+                units: set.units,
+            });
+        }
+        parameters.push(bindings);
     }
     Ok(LoadedSystem {
         description,
         components,
         parameters,
-        _extracted: extracted,
+        _extracted: location.extracted,
     })
 }

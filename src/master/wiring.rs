@@ -1,10 +1,10 @@
-//! The system's connections resolved to variables, and the order of a Gauss-Seidel
-//! sweep: a component comes after every component whose direct-feedthrough outputs
+//! The system's connections resolved to variables (with the conversion between the
+//! units of their ends), and the order of a Gauss-Seidel sweep: a component comes after every component whose direct-feedthrough outputs
 //! it reads. A cycle of such dependencies is an algebraic loop; it is broken
 //! deterministically by reading one of its connections from the previous step.
 
 use super::component::{Component, ValueType};
-use crate::ssp::SystemDescription;
+use crate::ssp::{Connection, LinearTransformation, SystemDescription, find_unit, unit_conversion};
 
 /// One connection: output `output` of component `from` drives input `input` of `to`
 /// as `factor * value + offset`.
@@ -89,10 +89,7 @@ pub fn wire(system: &SystemDescription, components: &[Component]) -> Result<Wiri
                 components[other.from].model.variables[other.output].name
             ));
         }
-        let transformation = c.transformation.unwrap_or(crate::ssp::LinearTransformation {
-            factor: 1.0,
-            offset: 0.0,
-        });
+        let transformation = transformation(system, components, c, [(from, output), (to, input)])?;
         links.push(Link {
             from,
             output,
@@ -123,6 +120,71 @@ pub fn wire(system: &SystemDescription, components: &[Component]) -> Result<Wiri
         order,
         broken_loops,
     })
+}
+
+/// The unit of a connection's end (variable k of component c): its connector's in the
+/// SSD, else the variable's; the two must not differ.
+fn end_unit(
+    system: &SystemDescription,
+    components: &[Component],
+    (c, k): (usize, usize),
+    at: &str,
+) -> Result<Option<String>, String> {
+    let variable = &components[c].model.variables[k];
+    let connector = system
+        .components
+        .iter()
+        .find(|e| e.name == components[c].name)
+        .and_then(|e| e.connectors.iter().find(|k| k.name == variable.name))
+        .and_then(|k| k.unit.clone());
+    match (connector, &variable.unit) {
+        (Some(declared), Some(own)) if declared != *own => Err(format!(
+            "{at}: the SSD gives connector {}.{} unit '{declared}', but the FMU declares it in '{own}'",
+            components[c].name, variable.name
+        )),
+        (connector, own) => Ok(connector.or_else(|| own.clone())),
+    }
+}
+
+/// What a connection applies to the value it carries: its LinearTransformation, or the
+/// conversion between the units of its ends (looked up in the FMUs' UnitDefinitions,
+/// then the SSD's Units), not both.
+fn transformation(
+    system: &SystemDescription,
+    components: &[Component],
+    c: &Connection,
+    ends: [(usize, usize); 2],
+) -> Result<LinearTransformation, String> {
+    let at = format!(
+        "connection {}.{} -> {}.{}",
+        c.start_element, c.start_connector, c.end_element, c.end_connector
+    );
+    let from = end_unit(system, components, ends[0], &at)?;
+    let to = end_unit(system, components, ends[1], &at)?;
+    let conversion = match (&from, &to) {
+        (Some(from), Some(to)) if from != to && !c.suppress_unit_conversion => {
+            let definition = |unit: &str, (k, _): (usize, usize)| {
+                find_unit(unit, &[&components[k].model.units, &system.units]).ok_or_else(|| {
+                    format!(
+                        "{at} joins '{from}' to '{to}', and unit '{unit}' is not defined (in the FMU's UnitDefinitions or the SSD's Units), so it cannot be converted; define it, or give the connection suppressUnitConversion=\"true\""
+                    )
+                })
+            };
+            Some(
+                unit_conversion(definition(from, ends[0])?, definition(to, ends[1])?)
+                    .map_err(|e| format!("{at}: {e}"))?,
+            )
+        }
+        _ => None,
+    };
+    match (c.transformation, conversion) {
+        (Some(_), Some(_)) => Err(format!(
+            "{at} has a LinearTransformation and joins '{}' to '{}': give it suppressUnitConversion=\"true\" for the transformation alone, or drop the transformation for the unit conversion",
+            from.unwrap_or_default(),
+            to.unwrap_or_default()
+        )),
+        (one, other) => Ok(one.or(other).unwrap_or(LinearTransformation::IDENTITY)),
+    }
 }
 
 /// Component edges a -> b (a must be evaluated before b) of the links not delayed.

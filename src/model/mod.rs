@@ -13,6 +13,7 @@ mod urdf;
 mod urdf_elements;
 mod warning;
 
+pub use close_names::{close_names, did_you_mean};
 pub use drive_file::{DriveFileError, drive_file_beside};
 pub use drive_train::{DEFAULT_COULOMB_WIDTH, DriveTrain, UrdfDrive};
 pub use error::{LoadError, ModelError};

@@ -7,8 +7,8 @@ use super::archive::write_zip;
 use crate::contract::signals::{MEASURED_QD, Q, QD, TAU, V_ERR, VD, X, X_ERR, XD, XD_DOT, XI};
 use crate::contract::{Causality, DesignTarget, Guarantee, UnitKind, VariableTable};
 use crate::ssp::{
-    ClosedLoop, Component, Connection, Connector, ConnectorKind, Experiment, Parameter, ParameterSet, Role,
-    SSD_FILE, Signal, SystemDescription, write_parameter_set, write_system,
+    ClosedLoop, Component, Connection, Connector, ConnectorKind, Experiment, Parameter, ParameterBinding,
+    ParameterSet, Role, SSD_FILE, Signal, SystemDescription, write_parameter_set, write_system,
 };
 use std::path::{Path, PathBuf};
 
@@ -144,7 +144,7 @@ pub fn closed_loop_system(source: &SystemSource, plant: Plant) -> SystemDescript
                 name: kind.to_string(),
                 source: format!("resources/{}", file_name(&packaged.path)),
                 connectors,
-                parameter_sets: vec![format!("resources/{kind}.ssv")],
+                parameter_bindings: vec![ParameterBinding::file(format!("resources/{kind}.ssv"))],
             }
         })
         .collect();
@@ -160,6 +160,7 @@ pub fn closed_loop_system(source: &SystemSource, plant: Plant) -> SystemDescript
                 end_element: to.to_string(),
                 end_connector: end,
                 transformation: None,
+                suppress_unit_conversion: false,
             });
         }
     }
@@ -191,6 +192,7 @@ pub fn closed_loop_system(source: &SystemSource, plant: Plant) -> SystemDescript
             signals,
             guarantee: source.guarantee.clone(),
         }),
+        units: Vec::new(),
     }
 }
 
@@ -215,6 +217,7 @@ fn parameter_set(kind: UnitKind, table: &VariableTable) -> ParameterSet {
                 unit: v.unit.map(str::to_owned),
             })
             .collect(),
+        units: Vec::new(),
     }
 }
 

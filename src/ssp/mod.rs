@@ -1,13 +1,18 @@
 //! SSP 1.0 system descriptions: the model of a `SystemStructure.ssd` (components,
 //! their connectors, connections with optional linear transformations, parameter
-//! files, the default experiment) and of `.ssv` parameter sets, with their XML writer
-//! and reader. robofmu's own systems add one annotation, [`ClosedLoop`], that names
-//! the signals of the control loop and the guarantee it was designed with.
+//! bindings, unit definitions, the default experiment), of `.ssv` parameter sets and
+//! `.ssm` parameter mappings, with their XML writer and reader. robofmu's own systems
+//! add one annotation, [`ClosedLoop`], that names the signals of the control loop and
+//! the guarantee it was designed with.
 
+mod parameter_mapping;
 mod reader;
+mod unit_conversion;
 mod writer;
 
-pub use reader::{read_parameter_set, read_system};
+pub use parameter_mapping::{MappedParameter, map_parameters};
+pub use reader::{read_parameter_mapping, read_parameter_set, read_system, read_unit_definitions};
+pub use unit_conversion::{UnitDefinition, find_unit, unit_conversion};
 pub use writer::{write_parameter_set, write_system};
 
 use crate::contract::{DesignTarget, Guarantee, Start};
@@ -26,6 +31,9 @@ pub struct SystemDescription {
     pub connections: Vec<Connection>,
     pub experiment: Experiment,
     pub closed_loop: Option<ClosedLoop>,
+    /// The `<ssd:Units>` definitions read (the writer writes the SI definitions of the
+    /// units its connectors use, from [`crate::contract::UNITS`]).
+    pub units: Vec<UnitDefinition>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -34,8 +42,60 @@ pub struct Component {
     /// The FMU, relative to the .ssd (`resources/<name>.fmu`).
     pub source: String,
     pub connectors: Vec<Connector>,
-    /// Parameter files (.ssv) relative to the .ssd, applied in order.
-    pub parameter_sets: Vec<String>,
+    /// Applied in order.
+    pub parameter_bindings: Vec<ParameterBinding>,
+}
+
+/// `<ssd:ParameterBinding>`: values, the prefix their names get, and a mapping from
+/// those names to the component's variables.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParameterBinding {
+    pub values: ParameterValues,
+    /// Prepended to every name of the values before the mapping (SSP's `prefix`).
+    pub prefix: String,
+    pub mapping: Option<MappingSource>,
+}
+
+impl ParameterBinding {
+    /// The binding of a parameter file, without prefix or mapping.
+    pub fn file(source: impl Into<String>) -> ParameterBinding {
+        ParameterBinding {
+            values: ParameterValues::File(source.into()),
+            prefix: String::new(),
+            mapping: None,
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum ParameterValues {
+    /// An .ssv relative to the .ssd (`source`).
+    File(String),
+    /// `<ssd:ParameterValues>` holding an `<ssv:ParameterSet>`.
+    Inline(ParameterSet),
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum MappingSource {
+    /// An .ssm relative to the .ssd (`source`).
+    File(String),
+    /// `<ssd:ParameterMapping>` holding an `<ssm:ParameterMapping>`.
+    Inline(ParameterMapping),
+}
+
+/// A parameter mapping (.ssm): names in the values -> names in the component; a name
+/// without an entry is used as it is.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParameterMapping {
+    pub entries: Vec<MappingEntry>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct MappingEntry {
+    pub source: String,
+    pub target: String,
+    pub transformation: Option<LinearTransformation>,
+    pub suppress_unit_conversion: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -70,6 +130,17 @@ pub struct LinearTransformation {
     pub offset: f64,
 }
 
+impl LinearTransformation {
+    pub const IDENTITY: LinearTransformation = LinearTransformation {
+        factor: 1.0,
+        offset: 0.0,
+    };
+
+    pub fn apply(self, x: f64) -> f64 {
+        self.factor * x + self.offset
+    }
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct Connection {
     pub start_element: String,
@@ -77,6 +148,8 @@ pub struct Connection {
     pub end_element: String,
     pub end_connector: String,
     pub transformation: Option<LinearTransformation>,
+    /// No conversion between the ends' units: the transformation alone applies.
+    pub suppress_unit_conversion: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -158,6 +231,9 @@ impl ClosedLoop {
 pub struct ParameterSet {
     pub name: String,
     pub parameters: Vec<Parameter>,
+    /// The `<ssv:Units>` definitions read (the writer writes the SI definitions of the
+    /// units its parameters use).
+    pub units: Vec<UnitDefinition>,
 }
 
 #[derive(Clone, Debug, PartialEq)]

@@ -2,8 +2,9 @@
 //! names are matched without their namespace prefixes).
 
 use super::{
-    ClosedLoop, Component, Connection, Connector, ConnectorKind, Experiment, LinearTransformation, Parameter,
-    ParameterSet, Role, Signal, SystemDescription,
+    ClosedLoop, Component, Connection, Connector, ConnectorKind, Experiment, LinearTransformation,
+    MappingEntry, MappingSource, Parameter, ParameterBinding, ParameterMapping, ParameterSet,
+    ParameterValues, Role, Signal, SystemDescription, UnitDefinition,
 };
 use crate::contract::{DesignTarget, Guarantee, Start};
 use crate::xml_tree::{Element, parse_xml};
@@ -71,20 +72,24 @@ pub fn read_system(text: &str, file: &str) -> Result<SystemDescription, String> 
                 c.attribute("endConnector")
             ));
         };
-        let transformation = match c.child("LinearTransformation") {
-            Some(t) => Some(LinearTransformation {
-                factor: t.attribute("factor").map_or(Ok(1.0), |v| number(v, &at))?,
-                offset: t.attribute("offset").map_or(Ok(0.0), |v| number(v, &at))?,
-            }),
-            None => None,
-        };
+        let at = format!(
+            "{at} {start_element}.{} -> {end_element}.{}",
+            c.attribute("startConnector").unwrap_or_default(),
+            c.attribute("endConnector").unwrap_or_default()
+        );
         connections.push(Connection {
             start_element: start_element.into(),
             start_connector: required(c, "startConnector", &at)?.into(),
             end_element: end_element.into(),
             end_connector: required(c, "endConnector", &at)?.into(),
-            transformation,
+            transformation: transformation(c, &at)?,
+            suppress_unit_conversion: flag(c, "suppressUnitConversion", &at)?,
         });
+    }
+    if system.child("ParameterBindings").is_some() {
+        return Err(format!(
+            "{file}: parameter bindings of the system itself are not supported; bind the values on each component"
+        ));
     }
     let experiment = match root.child("DefaultExperiment") {
         Some(e) => Experiment {
@@ -111,7 +116,52 @@ pub fn read_system(text: &str, file: &str) -> Result<SystemDescription, String> 
         connections,
         experiment,
         closed_loop,
+        units: read_unit_definitions(&root, file)?,
     })
+}
+
+/// The `<Units>` (SSP) or `<UnitDefinitions>` (FMI) definitions under `parent`.
+pub fn read_unit_definitions(parent: &Element, file: &str) -> Result<Vec<UnitDefinition>, String> {
+    parent
+        .children
+        .iter()
+        .filter(|c| c.name == "Units" || c.name == "UnitDefinitions")
+        .flat_map(|u| u.children_named("Unit"))
+        .map(|u| UnitDefinition::read(u, file))
+        .collect()
+}
+
+/// An xs:boolean attribute (absent: false).
+fn flag(element: &Element, attribute: &str, at: &str) -> Result<bool, String> {
+    match element.attribute(attribute).map(str::trim) {
+        None | Some("false" | "0") => Ok(false),
+        Some("true" | "1") => Ok(true),
+        Some(other) => Err(format!("{at}: {attribute}=\"{other}\" is not true or false")),
+    }
+}
+
+/// The element's ssc:LinearTransformation; the other transformations are refused.
+fn transformation(element: &Element, at: &str) -> Result<Option<LinearTransformation>, String> {
+    for other in [
+        "BooleanMappingTransformation",
+        "IntegerMappingTransformation",
+        "EnumerationMappingTransformation",
+    ] {
+        if element.child(other).is_some() {
+            return Err(format!(
+                "{at}: ssc:{other} is not supported (only ssc:LinearTransformation)"
+            ));
+        }
+    }
+    element
+        .child("LinearTransformation")
+        .map(|t| {
+            Ok(LinearTransformation {
+                factor: t.attribute("factor").map_or(Ok(1.0), |v| number(v, at))?,
+                offset: t.attribute("offset").map_or(Ok(0.0), |v| number(v, at))?,
+            })
+        })
+        .transpose()
 }
 
 /// The content of the annotation of `kind` among `element`'s Annotations.
@@ -159,25 +209,102 @@ fn component(element: &Element, file: &str) -> Result<Component, String> {
                 .map(str::to_owned),
         });
     }
-    let mut parameter_sets = Vec::new();
-    for binding in element
+    let parameter_bindings = element
         .child("ParameterBindings")
         .iter()
         .flat_map(|b| b.children_named("ParameterBinding"))
-    {
-        if binding.child("ParameterValues").is_some() || binding.child("ParameterMapping").is_some() {
-            return Err(format!(
-                "{at}: inline parameter values and parameter mappings are not supported; bind an .ssv file with source"
-            ));
-        }
-        parameter_sets.push(required(binding, "source", &at)?.into());
-    }
+        .map(|b| parameter_binding(b, &at))
+        .collect::<Result<_, _>>()?;
     Ok(Component {
         name: name.into(),
         source: required(element, "source", &at)?.into(),
         connectors,
-        parameter_sets,
+        parameter_bindings,
     })
+}
+
+/// Err unless `element`'s MIME type (attribute `type`) is absent or `expected`, and its
+/// `source` is resolved against the SSD.
+fn check_source_kind(element: &Element, expected: &str, at: &str) -> Result<(), String> {
+    if let Some(kind) = element.attribute("type")
+        && kind != expected
+    {
+        return Err(format!(
+            "{at}: <ssd:{}> of type '{kind}' is not supported (only {expected})",
+            element.name
+        ));
+    }
+    match element.attribute("sourceBase") {
+        None | Some("SSD") => Ok(()),
+        Some(other) => Err(format!(
+            "{at}: <ssd:{}> with sourceBase=\"{other}\" is not supported; give its source relative to the .ssd",
+            element.name
+        )),
+    }
+}
+
+fn parameter_binding(binding: &Element, at: &str) -> Result<ParameterBinding, String> {
+    check_source_kind(binding, "application/x-ssp-parameter-set", at)?;
+    let values = match (binding.attribute("source"), binding.child("ParameterValues")) {
+        (Some(_), Some(_)) => {
+            return Err(format!(
+                "{at}: a parameter binding has both a source and <ssd:ParameterValues>; give one"
+            ));
+        }
+        (Some(source), None) => ParameterValues::File(source.into()),
+        (None, Some(inline)) => {
+            let set = inline
+                .child("ParameterSet")
+                .ok_or_else(|| format!("{at}: <ssd:ParameterValues> holds no <ssv:ParameterSet>"))?;
+            ParameterValues::Inline(parameter_set(set, &format!("{at}: inline parameter values"))?)
+        }
+        (None, None) => {
+            return Err(format!(
+                "{at}: a parameter binding gives no values (a source .ssv or <ssd:ParameterValues>)"
+            ));
+        }
+    };
+    let mapping = match binding.child("ParameterMapping") {
+        None => None,
+        Some(m) => {
+            check_source_kind(m, "application/x-ssp-parameter-mapping", at)?;
+            Some(match (m.attribute("source"), m.child("ParameterMapping")) {
+                (Some(source), _) => MappingSource::File(source.into()),
+                (None, Some(inline)) => MappingSource::Inline(parameter_mapping(
+                    inline,
+                    &format!("{at}: inline parameter mapping"),
+                )?),
+                (None, None) => MappingSource::Inline(ParameterMapping { entries: Vec::new() }),
+            })
+        }
+    };
+    Ok(ParameterBinding {
+        values,
+        prefix: binding.attribute("prefix").unwrap_or_default().into(),
+        mapping,
+    })
+}
+
+fn parameter_mapping(root: &Element, file: &str) -> Result<ParameterMapping, String> {
+    let entries = root
+        .children_named("MappingEntry")
+        .map(|e| {
+            let source = required(e, "source", file)?;
+            let at = format!("{file}: mapping entry '{source}'");
+            Ok(MappingEntry {
+                source: source.into(),
+                target: required(e, "target", &at)?.into(),
+                transformation: transformation(e, &at)?,
+                suppress_unit_conversion: flag(e, "suppressUnitConversion", &at)?,
+            })
+        })
+        .collect::<Result<_, String>>()?;
+    Ok(ParameterMapping { entries })
+}
+
+/// The entries of an .ssm file (`file` names it in errors).
+pub fn read_parameter_mapping(text: &str, file: &str) -> Result<ParameterMapping, String> {
+    parameter_mapping(&root(text, file, "ssm", "ParameterMapping")?, file)
 }
 
 fn closed_loop(element: &Element, file: &str) -> Result<ClosedLoop, String> {
@@ -227,7 +354,11 @@ fn closed_loop(element: &Element, file: &str) -> Result<ClosedLoop, String> {
 
 /// The parameters of an .ssv file (`file` names it in errors).
 pub fn read_parameter_set(text: &str, file: &str) -> Result<ParameterSet, String> {
-    let root = root(text, file, "ssv", "ParameterSet")?;
+    parameter_set(&root(text, file, "ssv", "ParameterSet")?, file)
+}
+
+/// The parameters of an `<ssv:ParameterSet>`, in a file or inline.
+fn parameter_set(root: &Element, file: &str) -> Result<ParameterSet, String> {
     let mut parameters = Vec::new();
     for p in root
         .child("Parameters")
@@ -263,7 +394,8 @@ pub fn read_parameter_set(text: &str, file: &str) -> Result<ParameterSet, String
         });
     }
     Ok(ParameterSet {
-        name: required(&root, "name", file)?.into(),
+        name: required(root, "name", file)?.into(),
         parameters,
+        units: read_unit_definitions(root, file)?,
     })
 }

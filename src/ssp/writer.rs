@@ -1,7 +1,7 @@
 //! SystemStructure.ssd and .ssv as XML (serde-xml-rs), in the SSP 1.0 schemas'
 //! element order, with the `ssd:`/`ssc:`/`ssv:` prefixes libcosim matches literally.
 
-use super::{ClosedLoop, Component, Connection, ParameterSet, SystemDescription};
+use super::{ClosedLoop, Component, Connection, ParameterSet, ParameterValues, SystemDescription};
 use crate::contract::{BaseUnit, Start, base_unit};
 use serde::Serialize;
 use std::collections::BTreeSet;
@@ -126,6 +126,8 @@ struct ConnectionXml {
     end_element: String,
     #[serde(rename = "@endConnector")]
     end_connector: String,
+    #[serde(rename = "@suppressUnitConversion", skip_serializing_if = "Option::is_none")]
+    suppress_unit_conversion: Option<&'static str>,
     #[serde(rename = "ssc:LinearTransformation", skip_serializing_if = "Option::is_none")]
     transformation: Option<LinearTransformationXml>,
 }
@@ -247,8 +249,23 @@ fn render(document: &impl Serialize) -> String {
     text
 }
 
-fn component_xml(c: &Component) -> ComponentXml {
-    ComponentXml {
+/// A component's XML; its bindings must be plain parameter files (robofmu writes no
+/// inline values, prefixes or mappings).
+fn component_xml(c: &Component) -> Result<ComponentXml, String> {
+    let sources = c
+        .parameter_bindings
+        .iter()
+        .map(|b| match (&b.values, b.prefix.as_str(), &b.mapping) {
+            (ParameterValues::File(source), "", None) => Ok(ParameterBinding {
+                source: source.clone(),
+            }),
+            _ => Err(format!(
+                "component '{}': only parameter bindings of an .ssv file without prefix or mapping are written",
+                c.name
+            )),
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(ComponentXml {
         name: c.name.clone(),
         kind: "application/x-fmu-sharedlibrary",
         source: c.source.clone(),
@@ -263,16 +280,8 @@ fn component_xml(c: &Component) -> ComponentXml {
                 })
                 .collect(),
         },
-        bindings: (!c.parameter_sets.is_empty()).then(|| ParameterBindings {
-            bindings: c
-                .parameter_sets
-                .iter()
-                .map(|source| ParameterBinding {
-                    source: source.clone(),
-                })
-                .collect(),
-        }),
-    }
+        bindings: (!sources.is_empty()).then_some(ParameterBindings { bindings: sources }),
+    })
 }
 
 fn connection_xml(c: &Connection) -> ConnectionXml {
@@ -281,6 +290,7 @@ fn connection_xml(c: &Connection) -> ConnectionXml {
         start_connector: c.start_connector.clone(),
         end_element: c.end_element.clone(),
         end_connector: c.end_connector.clone(),
+        suppress_unit_conversion: c.suppress_unit_conversion.then_some("true"),
         transformation: c.transformation.map(|t| LinearTransformationXml {
             factor: xsd_double(t.factor),
             offset: xsd_double(t.offset),
@@ -348,7 +358,11 @@ pub fn write_system(system: &SystemDescription) -> Result<String, String> {
         system: System {
             name: &system.name,
             elements: Elements {
-                components: system.components.iter().map(component_xml).collect(),
+                components: system
+                    .components
+                    .iter()
+                    .map(component_xml)
+                    .collect::<Result<_, _>>()?,
             },
             connections: Connections {
                 connections: system.connections.iter().map(connection_xml).collect(),
