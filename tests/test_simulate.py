@@ -10,6 +10,7 @@ guarantee a --set of the gains or the model sets aside.
 
 import json
 import subprocess
+import zipfile
 
 import numpy as np
 import pytest
@@ -89,30 +90,65 @@ def test_a_failed_step_stops_the_run_and_names_what_failed(robofmu, puma, tmp_pa
     assert png.is_file()
 
 
-@pytest.mark.parametrize("arguments, message", [
-    (["--set", "Nope.K[1]=1"], "there is no component 'Nope'; the components are Trajectory, Rmrc, PiDrive, Manipulator"),
-    (["--set", "Rmrc.K[9]=1"], "component 'Rmrc' has no variable 'K[9]'"),
-    (["--set", "Rmrc.K[1]"], "expected COMPONENT.VARIABLE=VALUE"),
-    (["--set", "Rmrc.K[1]=fast"], "'fast' is not a finite number"),
-    (["--set", "Trajectory.shape=0.5"], "'Trajectory.shape' is Integer"),
-    (["--set", "Rmrc.K[1]=-1"], "component 'Rmrc': fmi2ExitInitializationMode failed: [ERROR] fmi2ExitInitializationMode: K[1] = -1 must be > 0"),
-    (["--step", "0"], "the step 0 must be a finite number > 0"),
-    (["--stop=-1"], "the stop time -1 must be after the start time 0"),
-    (["--record-every", "0"], "--record-every must be at least 1"),
+USAGE_ERROR = 2  # the exit code of input that must change, as clap's and export's
+
+
+@pytest.mark.parametrize("arguments, message, code", [
+    (["--set", "Nope.K[1]=1"], "there is no component 'Nope'; the components are Trajectory, Rmrc, PiDrive, Manipulator",
+     USAGE_ERROR),
+    (["--set", "PiDriv.kp[1]=1"], "there is no component 'PiDriv' (did you mean 'PiDrive'?)", USAGE_ERROR),
+    (["--set", "Rmrc.K[9]=1"], "component 'Rmrc' has no variable 'K[9]'", USAGE_ERROR),
+    (["--set", "PiDrive.kpp[1]=1"], "component 'PiDrive' has no variable 'kpp[1]' (did you mean 'kp[1]'?)",
+     USAGE_ERROR),
+    (["--set", "Rmrc.K[1]"], "expected COMPONENT.VARIABLE=VALUE", USAGE_ERROR),
+    (["--set", "Rmrc.K[1]=fast"], "'fast' is not a finite number", USAGE_ERROR),
+    (["--set", "Trajectory.shape=0.5"], "'Trajectory.shape' is Integer", USAGE_ERROR),
+    (["--set", "Rmrc.K[1]=-1"], "component 'Rmrc': fmi2ExitInitializationMode failed: [ERROR] fmi2ExitInitializationMode: K[1] = -1 must be > 0", 1),
+    (["--step", "0"], "the step 0 must be a finite number > 0", USAGE_ERROR),
+    (["--stop=-1"], "the stop time -1 must be after the start time 0", USAGE_ERROR),
+    (["--record-every", "0"], "--record-every must be at least 1", USAGE_ERROR),
+    (["--master", "newton"], "invalid value 'newton' for '--master <MASTER>'", USAGE_ERROR),
 ])
-def test_bad_input_is_named(robofmu, puma, arguments, message):
+def test_bad_input_is_named(robofmu, puma, arguments, message, code):
     result = run(robofmu, puma.systems["System"], *arguments)
-    assert result.returncode != 0
+    assert result.returncode == code, result.stderr
     assert message in result.stderr, result.stderr
 
 
-def test_a_file_that_is_no_system_is_named(robofmu, tmp_path):
+def test_a_file_that_is_no_system_is_named(robofmu, puma, tmp_path):
     broken = tmp_path / "not.ssp"
     broken.write_text("hello")
     result = run(robofmu, broken)
-    assert result.returncode == 1 and "not.ssp: not an .ssp (zip) archive" in result.stderr, result.stderr
+    assert result.returncode == USAGE_ERROR and "not.ssp: not an .ssp (zip) archive" in result.stderr, result.stderr
     result = run(robofmu, tmp_path / "missing.ssp")
     assert result.returncode == 1 and "missing.ssp: cannot open" in result.stderr, result.stderr
+    result = run(robofmu, puma["Manipulator"])
+    assert result.returncode == USAGE_ERROR, result.stderr
+    assert "puma560_Manipulator.fmu is an FMU; simulate runs an SSP system of FMUs: give the .ssp that " \
+           "`robofmu export` wrote beside it (" in result.stderr, result.stderr
+    assert str(puma.systems["System"]) in result.stderr and "or wrap the FMU in an .ssp" in result.stderr
+
+
+def without_member(archive, target, member):
+    with zipfile.ZipFile(archive) as source, zipfile.ZipFile(target, "w") as out:
+        assert member in source.namelist(), f"{archive.name} has no {member}"
+        for item in source.infolist():
+            if item.filename != member:
+                out.writestr(item, source.read(item))
+    return target
+
+
+@pytest.mark.parametrize("member, message", [
+    ("resources/puma560_Manipulator.fmu",
+     "component 'Manipulator' is resources/puma560_Manipulator.fmu, which the archive does not hold"),
+    ("resources/PiDrive.ssv", "does not hold resources/PiDrive.ssv, the parameter file of component 'PiDrive'"),
+])
+def test_a_member_missing_from_the_ssp_is_named_inside_it(robofmu, puma, tmp_path, member, message):
+    system = without_member(puma.systems["System"], tmp_path / "incomplete.ssp", member)
+    result = run(robofmu, system)
+    assert result.returncode == 1
+    assert f"{system}: {message}" in result.stderr or f"{system} {message}" in result.stderr, result.stderr
+    assert "robofmu-ssp" not in result.stderr, "the temporary folder is no name for the user"
 
 
 def test_a_system_without_a_step_asks_for_one(robofmu, puma, tmp_path):
@@ -126,7 +162,7 @@ def test_a_system_without_a_step_asks_for_one(robofmu, puma, tmp_path):
 
     stripped = rewritten(puma.systems["System"], tmp_path / "plain.ssp", "SystemStructure.ssd", without_the_step)
     result = run(robofmu, stripped)
-    assert result.returncode == 1 and "gives no step size" in result.stderr and "--step" in result.stderr
+    assert result.returncode == USAGE_ERROR and "gives no step size" in result.stderr and "--step" in result.stderr
     summary, _ = simulate(robofmu, stripped, "--step", 1e-3)
     assert summary["steps"] == 1000
 
@@ -194,7 +230,8 @@ def test_help_explains_the_options(robofmu):
 
 def with_algebraic_loop(system, target):
     """The system rewired so that Rmrc reads PiDrive's v_err as its q: Rmrc.vd -> PiDrive.vd and
-    PiDrive.v_err -> Rmrc.q, both direct feedthrough, close an algebraic loop."""
+    PiDrive.v_err -> Rmrc.q, both direct feedthrough, close an algebraic loop. The miswired
+    connections join rad/s to rad: suppressUnitConversion says that is meant."""
     from lxml import etree
 
     ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
@@ -208,6 +245,7 @@ def with_algebraic_loop(system, target):
                 index = connection.get("endConnector")[2:-1]
                 connection.set("startElement", "PiDrive")
                 connection.set("startConnector", f"v_err[{index}]")
+                connection.set("suppressUnitConversion", "true")
                 connector = etree.SubElement(drive, f"{{{ns['ssd']}}}Connector", name=f"v_err[{index}]", kind="output")
                 etree.SubElement(connector, f"{{{ns['ssc']}}}Real", unit="rad/s")
         return etree.tostring(root, xml_declaration=True, encoding="UTF-8")

@@ -6,7 +6,8 @@ file's values through a parameter mapping (`.ssm` or inline `<ssd:ParameterMappi
 section 5.3; FMPy's `read_ssm` reads them), in units of their own (`<ssc:Unit>` with a
 BaseUnit factor). The hand-written system here is the planar arm's exported System with:
 
-- Rmrc's values inline, the task gain changed;
+- Rmrc's task gain inline (changed), under the binding's prefix "task." and renamed back to
+  the FMU's K[i] by an inline mapping;
 - PiDrive's values from an .ssv of other names (Kp_i, Ki_i, Xi0_i) mapped by an .ssm:
   ki given in kN.m/rad (a unit the .ssv defines, converted to the FMU's N.m/rad), xi0 given in
   mrad through a LinearTransformation (factor 1e-3, unit conversion suppressed), kp raised;
@@ -20,6 +21,7 @@ libcosim (libcosimpy 0.0.6) reads no parameter mapping (it warns "No such variab
 the .ssv's names), so it gets PiDrive's values from the resolved .ssv.
 """
 
+import subprocess
 import zipfile
 
 import numpy as np
@@ -105,11 +107,10 @@ def drive_ssm():
     return root
 
 
-def rmrc_values(original):
+def task_gain(original):
+    """Rmrc's task gain, changed; its other values stay the FMU's start values (the export's)."""
     values = component_parameters(original, "Rmrc")
-    for i in range(1, N + 1):
-        values[f"K[{i}]"] *= TASK_GAIN_SCALE
-    return values
+    return {f"K[{i}]": values[f"K[{i}]"] * TASK_GAIN_SCALE for i in range(1, N + 1)}
 
 
 def inline_binding(component, name, values):
@@ -119,6 +120,16 @@ def inline_binding(component, name, values):
         bindings.remove(binding)
     binding = etree.SubElement(bindings, f"{{{SSD}}}ParameterBinding")
     etree.SubElement(binding, f"{{{SSD}}}ParameterValues").append(parameter_set(name, values))
+    return binding
+
+
+def prefixed_and_mapped_back(binding, prefix, names):
+    """The binding's names get `prefix`, and an inline <ssd:ParameterMapping> maps them back."""
+    binding.set("prefix", prefix)
+    mapping = etree.SubElement(etree.SubElement(binding, f"{{{SSD}}}ParameterMapping"),
+                               f"{{{SSM}}}ParameterMapping", nsmap={"ssm": SSM}, version="1.0")
+    for name in names:
+        etree.SubElement(mapping, f"{{{SSM}}}MappingEntry", source=f"{prefix}{name}", target=name)
 
 
 def write_system(original, out, edit, files):
@@ -142,16 +153,18 @@ def systems(original, tmp_path_factory):
     out = tmp_path_factory.mktemp("ssp_from_other_tools")
     given, resolved = drive_values(original)
     passed_through = {k: v for k, v in resolved.items() if not k.startswith(("kp[", "ki[", "xi0["))}
-    rmrc = rmrc_values(original)
+    gain = task_gain(original)
+    rmrc = component_parameters(original, "Rmrc") | gain
 
     def hand_written(root):
-        inline_binding(component_element(root, "Rmrc"), "Rmrc", rmrc)
+        binding = inline_binding(component_element(root, "Rmrc"), "Rmrc", gain)
+        prefixed_and_mapped_back(binding, "task.", gain)
         binding = component_element(root, "PiDrive").find("ssd:ParameterBindings/ssd:ParameterBinding", NS)
         binding.set("source", "resources/drive_gains.ssv")
         etree.SubElement(binding, f"{{{SSD}}}ParameterMapping", source="resources/drive_gains.ssm")
 
     def inline_rmrc(root):
-        inline_binding(component_element(root, "Rmrc"), "Rmrc", rmrc)
+        inline_binding(component_element(root, "Rmrc"), "Rmrc", gain)
 
     return {
         "others": write_system(original, out / "others.ssp", hand_written, {
@@ -206,3 +219,56 @@ def test_libcosim_runs_the_inline_values_as_simulate_does(robofmu, systems, tmp_
     assert np.ptp(libcosim, axis=0).max() > 0.01, "the arm must move for the comparison to mean something"
     difference = np.abs(positions[rows] - libcosim).max()
     assert difference <= TOLERANCE, f"simulate --master jacobi and libcosim differ by {difference:.3e} rad"
+
+
+def member_edited(system, member, old, new):
+    """{member: its bytes with `old` replaced by `new`} of the system's archive; `old` must be there."""
+    with zipfile.ZipFile(system) as archive:
+        content = archive.read(member)
+    assert old.encode() in content, f"{member} has no {old!r}"
+    return {member: content.replace(old.encode(), new.encode())}
+
+
+def system_binding(root):
+    bindings = etree.SubElement(root.find("ssd:System", NS), f"{{{SSD}}}ParameterBindings")
+    etree.SubElement(bindings, f"{{{SSD}}}ParameterBinding", source="resources/drive_gains.ssv")
+
+
+def connector_unit(root):
+    connector = component_element(root, "PiDrive").find("ssd:Connectors/ssd:Connector[@name='tau[1]']", NS)
+    connector.find("ssc:Real", NS).set("unit", "N")
+
+
+@pytest.mark.parametrize("edit, member, old, new, message", [
+    (None, "resources/drive_gains.ssv", 'unit="kN.m/rad"/>', 'unit="mrad"/>',
+     "unit 'mrad' (rad) cannot be converted to unit 'N.m/rad' (kg.m^2.s^-2.rad^-1) (the unit of 'PiDrive.ki[1]')"),
+    (None, "resources/drive_gains.ssv", 'unit="kN.m/rad"', 'unit="kN.m/deg"',
+     "unit 'kN.m/deg' is not defined (in the values' or the SSD's Units or the FMU's UnitDefinitions)"),
+    (None, "resources/drive_gains.ssm", 'source="Kp_2"', 'source="Kp_3"',
+     "the mapping entry for 'Kp_3' (-> 'kp[2]') names no parameter of the values (did you mean"),
+    (None, "resources/drive_gains.ssm", '<ssc:LinearTransformation factor="0.001" offset="0.0"/>',
+     '<ssc:BooleanMappingTransformation/>',
+     "ssc:BooleanMappingTransformation is not supported (only ssc:LinearTransformation)"),
+    (None, "resources/drive_gains.ssm", 'target="xi0[1]" suppressUnitConversion="true"', 'target="xi0[1]"',
+     "both a LinearTransformation and a unit conversion ('mrad' -> 'rad') would apply"),
+    (system_binding, None, None, None, "parameter bindings of the system itself are not supported"),
+    (connector_unit, None, None, None,
+     "the SSD gives connector PiDrive.tau[1] unit 'N', but the FMU declares it in 'N.m'"),
+])
+def test_what_is_not_supported_or_does_not_fit_is_named(robofmu, systems, tmp_path, edit, member, old, new, message):
+    files = member_edited(systems["others"], member, old, new) if member else {}
+    broken = write_system(systems["others"], tmp_path / "broken.ssp", edit or (lambda root: None), files)
+    result = subprocess.run([str(robofmu), "simulate", str(broken), "--stop", "0.01"], capture_output=True, text=True)
+    assert result.returncode == 1, result.stderr
+    assert message in result.stderr, result.stderr
+
+
+def test_a_missing_mapping_file_is_named_inside_the_ssp(robofmu, systems, tmp_path):
+    with zipfile.ZipFile(systems["others"]) as source, zipfile.ZipFile(tmp_path / "x.ssp", "w") as target:
+        for entry in source.namelist():
+            if entry != "resources/drive_gains.ssm":
+                target.writestr(entry, source.read(entry))
+    result = subprocess.run([str(robofmu), "simulate", str(tmp_path / "x.ssp")], capture_output=True, text=True)
+    assert result.returncode == 1
+    assert (f"{tmp_path / 'x.ssp'} does not hold resources/drive_gains.ssm, the parameter mapping of component "
+            "'PiDrive'") in result.stderr, result.stderr

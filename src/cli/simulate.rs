@@ -11,7 +11,9 @@ use std::process::ExitCode;
 /// Co-Simulation FMUs, robofmu's or anyone's, with a fixed communication step.
 ///
 /// The wiring comes from the system's connections (with their linear
-/// transformations), parameters from its .ssv files. The Gauss-Seidel sweep order
+/// transformations and unit conversions), parameters from its bindings (.ssv files or
+/// inline values, with prefixes, .ssm or inline mappings and unit conversions). Input
+/// that must change exits with code 2. The Gauss-Seidel sweep order
 /// follows each FMU's ModelStructure; an algebraic loop (an output without
 /// dependencies counts as depending on every input) is broken by a one-step delay,
 /// with a warning that names it. Every status worse than fmi2Warning and every

@@ -115,7 +115,10 @@ fn locate(path: &Path) -> Result<Location, SimulateError> {
 
 /// The .ssp files in the folder of `path`, or export's names for them.
 fn systems_beside(path: &Path) -> String {
-    let folder = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let folder = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
     let mut found: Vec<String> = std::fs::read_dir(folder)
         .into_iter()
         .flatten()

@@ -66,3 +66,53 @@ pub fn map_parameters(
         })
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ssp::{MappingEntry, Parameter};
+
+    fn set(names: &[&str]) -> ParameterSet {
+        ParameterSet {
+            name: "values".into(),
+            parameters: names
+                .iter()
+                .map(|&name| Parameter {
+                    name: name.into(),
+                    value: Start::Real(1.0),
+                    unit: None,
+                })
+                .collect(),
+            units: Vec::new(),
+        }
+    }
+
+    fn entry(source: &str, target: &str) -> MappingEntry {
+        MappingEntry {
+            source: source.into(),
+            target: target.into(),
+            transformation: None,
+            suppress_unit_conversion: false,
+        }
+    }
+
+    #[test]
+    fn the_prefix_comes_before_the_mapping_and_unmapped_names_stay() {
+        let mapping = ParameterMapping {
+            entries: vec![entry("arm.gain", "K[1]")],
+        };
+        let mapped = map_parameters(&set(&["gain", "damping"]), "arm.", Some(&mapping), "b").unwrap();
+        let names: Vec<(&str, &str)> = mapped
+            .iter()
+            .map(|p| (p.source.as_str(), p.target.as_str()))
+            .collect();
+        assert_eq!(names, [("arm.gain", "K[1]"), ("arm.damping", "arm.damping")]);
+        let unprefixed = ParameterMapping {
+            entries: vec![entry("gain", "K[1]")],
+        };
+        assert_eq!(
+            map_parameters(&set(&["gain"]), "arm.", Some(&unprefixed), "b").unwrap_err(),
+            "b: the mapping entry for 'gain' (-> 'K[1]') names no parameter of the values"
+        );
+    }
+}

@@ -104,3 +104,43 @@ pub fn unit_conversion(from: &UnitDefinition, to: &UnitDefinition) -> Result<Lin
         offset: (from.offset - to.offset) / to.factor,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn unit(name: &str, exponents: [i32; 8], factor: f64, offset: f64) -> UnitDefinition {
+        UnitDefinition {
+            name: name.into(),
+            exponents,
+            factor,
+            offset,
+        }
+    }
+
+    #[test]
+    fn conversions_go_through_the_base_units_and_other_dimensions_are_refused() {
+        let rad = unit("rad", [0, 0, 0, 0, 0, 0, 0, 1], 1.0, 0.0);
+        let deg = unit("deg", [0, 0, 0, 0, 0, 0, 0, 1], std::f64::consts::PI / 180.0, 0.0);
+        assert_eq!(
+            unit_conversion(&deg, &rad).unwrap().apply(180.0),
+            std::f64::consts::PI
+        );
+        let kelvin = unit("K", [0, 0, 0, 0, 1, 0, 0, 0], 1.0, 0.0);
+        let celsius = unit("degC", [0, 0, 0, 0, 1, 0, 0, 0], 1.0, 273.15);
+        let fahrenheit = unit(
+            "degF",
+            [0, 0, 0, 0, 1, 0, 0, 0],
+            5.0 / 9.0,
+            273.15 - 32.0 * 5.0 / 9.0,
+        );
+        assert_eq!(unit_conversion(&celsius, &kelvin).unwrap().apply(25.0), 298.15);
+        let boiling = unit_conversion(&celsius, &fahrenheit).unwrap().apply(100.0);
+        assert!((boiling - 212.0).abs() < 1e-12, "{boiling}");
+        let torque = unit("N.m", [1, 2, -2, 0, 0, 0, 0, 0], 1.0, 0.0);
+        assert_eq!(
+            unit_conversion(&torque, &deg).unwrap_err(),
+            "unit 'N.m' (kg.m^2.s^-2) cannot be converted to unit 'deg' (rad)"
+        );
+    }
+}
