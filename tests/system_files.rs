@@ -100,6 +100,7 @@ fn a_system_description_reads_back_as_written() {
                 z0: 5e-3,
             }),
         }),
+        parameter_bindings: Vec::new(),
         units: Vec::new(),
     };
     let text = write_system(&system).unwrap();

@@ -229,9 +229,13 @@ def member_edited(system, member, old, new):
     return {member: content.replace(old.encode(), new.encode())}
 
 
-def system_binding(root):
-    bindings = etree.SubElement(root.find("ssd:System", NS), f"{{{SSD}}}ParameterBindings")
-    etree.SubElement(bindings, f"{{{SSD}}}ParameterBinding", source="resources/drive_gains.ssv")
+def system_binding(root, source="resources/drive_gains.ssv", prefix=None):
+    """A binding of the system itself, before its elements (the schema's order)."""
+    bindings = etree.Element(f"{{{SSD}}}ParameterBindings")
+    root.find("ssd:System/ssd:Elements", NS).addprevious(bindings)
+    binding = etree.SubElement(bindings, f"{{{SSD}}}ParameterBinding", source=source)
+    if prefix:
+        binding.set("prefix", prefix)
 
 
 def connector_unit(root):
@@ -251,7 +255,8 @@ def connector_unit(root):
      "ssc:BooleanMappingTransformation is not supported (only ssc:LinearTransformation)"),
     (None, "resources/drive_gains.ssm", 'target="xi0[1]" suppressUnitConversion="true"', 'target="xi0[1]"',
      "both a LinearTransformation and a unit conversion ('mrad' -> 'rad') would apply"),
-    (system_binding, None, None, None, "parameter bindings of the system itself are not supported"),
+    (system_binding, None, None, None,
+     "parameter 'Kp_1': a value of the system must be named COMPONENT.VARIABLE; there is no component 'Kp_1'"),
     (connector_unit, None, None, None,
      "the SSD gives connector PiDrive.tau[1] unit 'N', but the FMU declares it in 'N.m'"),
 ])
@@ -272,3 +277,19 @@ def test_a_missing_mapping_file_is_named_inside_the_ssp(robofmu, systems, tmp_pa
     assert result.returncode == 1
     assert (f"{tmp_path / 'x.ssp'} does not hold resources/drive_gains.ssm, the parameter mapping of component "
             "'PiDrive'") in result.stderr, result.stderr
+
+
+def test_a_binding_of_the_system_with_the_components_name_as_prefix_sets_its_values(robofmu, systems, tmp_path):
+    """SSP's own use of the prefix: a component's parameter set bound on the system, "PiDrive." before
+    every name. PiDrive's own binding is gone, so the values come from the system's alone."""
+
+    def moved(root):
+        bindings = component_element(root, "PiDrive").find("ssd:ParameterBindings", NS)
+        bindings.getparent().remove(bindings)
+        system_binding(root, "resources/PiDrive.ssv", "PiDrive.")
+
+    system = write_system(systems["resolved"], tmp_path / "system_binding.ssp", moved, {})
+    read_ssd(str(system))  # valid SSP 1.0
+    bound, resolved = csv_run(robofmu, system, tmp_path), csv_run(robofmu, systems["resolved"], tmp_path)
+    for name in resolved.dtype.names:
+        np.testing.assert_array_equal(bound[name], resolved[name], err_msg=name)

@@ -164,8 +164,12 @@ pub fn simulate(request: &Request, progress: &mut dyn Progress) -> Result<Report
 
     let wiring = wiring::wire(&system.description, &system.components)?;
     let components = &mut system.components;
-    let mut assignments =
-        parameters::from_bindings(components, &system.parameters, &system.description.units)?;
+    let mut assignments = parameters::from_bindings(
+        components,
+        &system.parameters,
+        &system.system_parameters,
+        &system.description.units,
+    )?;
     let overrides = assignments.len();
     if let Some(design) = request.design {
         assignments.extend(parameters::from_design(components, design)?);

@@ -78,12 +78,13 @@ fn bound_value(
 ) -> Result<Start, String> {
     let [values_units, system_units] = units;
     let model = &component.model;
+    let name = &model.variables[k].name;
     let conversion = match (&p.unit, &model.variables[k].unit) {
         (Some(from), Some(to)) if from != to && !p.suppress_unit_conversion => {
             let undefined = |unit: &str| {
                 format!(
                     "{at}: the value is in '{from}' and '{}.{}' in '{to}'; unit '{unit}' is not defined (in the values' or the SSD's Units or the FMU's UnitDefinitions), so it cannot be converted",
-                    component.name, p.target
+                    component.name, name
                 )
             };
             let from_unit = find_unit(from, &[values_units, system_units, &model.units])
@@ -92,7 +93,7 @@ fn bound_value(
                 find_unit(to, &[&model.units, system_units, values_units]).ok_or_else(|| undefined(to))?;
             Some(
                 unit_conversion(from_unit, to_unit)
-                    .map_err(|e| format!("{at}: {e} (the unit of '{}.{}')", component.name, p.target))?,
+                    .map_err(|e| format!("{at}: {e} (the unit of '{}.{name}')", component.name))?,
             )
         }
         _ => None,
@@ -119,31 +120,61 @@ fn bound_value(
     })
 }
 
-/// The values of every component's parameter bindings; `system_units` are the SSD's.
+/// The values of every component's parameter bindings, then of the system's (which
+/// name `component.variable` and so override the components' own); `system_units`
+/// are the SSD's.
 pub fn from_bindings(
     components: &[Component],
     bindings: &[Vec<BoundValues>],
+    system_bindings: &[BoundValues],
     system_units: &[UnitDefinition],
 ) -> Result<Vec<Assignment>, String> {
     let mut out = Vec::new();
-    for (c, bindings) in bindings.iter().enumerate() {
-        for binding in bindings {
-            for p in &binding.parameters {
-                let at = if p.source == p.target {
-                    format!("{}: parameter '{}'", binding.source, p.source)
-                } else {
-                    format!(
-                        "{}: parameter '{}' (mapped to '{}')",
-                        binding.source, p.source, p.target
-                    )
-                };
-                let k = variable(components, c, &p.target, &at)?;
-                let value = bound_value(&components[c], k, p, [&binding.units, system_units], &at)?;
-                out.push(assignment(components, c, k, value, binding.source.clone())?);
-            }
+    let owned = bindings
+        .iter()
+        .enumerate()
+        .flat_map(|(c, bindings)| bindings.iter().map(move |b| (Some(c), b)));
+    for (owner, binding) in owned.chain(system_bindings.iter().map(|b| (None, b))) {
+        for p in &binding.parameters {
+            let at = if p.source == p.target {
+                format!("{}: parameter '{}'", binding.source, p.source)
+            } else {
+                format!(
+                    "{}: parameter '{}' (mapped to '{}')",
+                    binding.source, p.source, p.target
+                )
+            };
+            let (c, name) = match owner {
+                Some(c) => (c, p.target.as_str()),
+                None => component_of(components, &p.target, &at)?,
+            };
+            let k = variable(components, c, name, &at)?;
+            let value = bound_value(&components[c], k, p, [&binding.units, system_units], &at)?;
+            out.push(assignment(components, c, k, value, binding.source.clone())?);
         }
     }
     Ok(out)
+}
+
+/// The component a system-level name `component.variable` is for, and the variable.
+fn component_of<'a>(components: &[Component], name: &'a str, at: &str) -> Result<(usize, &'a str), String> {
+    components
+        .iter()
+        .enumerate()
+        .filter_map(|(c, component)| {
+            let variable = name.strip_prefix(component.name.as_str())?.strip_prefix('.')?;
+            Some((c, variable))
+        })
+        .max_by_key(|(c, _)| components[*c].name.len())
+        .ok_or_else(|| {
+            let names: Vec<&str> = components.iter().map(|k| k.name.as_str()).collect();
+            let component = name.split('.').next().unwrap_or_default();
+            format!(
+                "{at}: a value of the system must be named COMPONENT.VARIABLE; there is no component '{component}'{}; the components are {}",
+                did_you_mean(&close_names(component, names.iter().copied())),
+                names.join(", ")
+            )
+        })
 }
 
 /// A design's start values for every component that is a robofmu unit of a kind the

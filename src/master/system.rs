@@ -6,8 +6,8 @@
 use super::SimulateError;
 use super::component::Component;
 use crate::ssp::{
-    MappedParameter, MappingSource, ParameterValues, SSD_FILE, SystemDescription, UnitDefinition,
-    map_parameters, read_parameter_mapping, read_parameter_set, read_system,
+    MappedParameter, MappingSource, ParameterBinding, ParameterValues, SSD_FILE, SystemDescription,
+    UnitDefinition, map_parameters, read_parameter_mapping, read_parameter_set, read_system,
 };
 use std::path::{Path, PathBuf};
 
@@ -25,6 +25,8 @@ pub struct LoadedSystem {
     pub components: Vec<Component>,
     /// Per component, its bindings in order.
     pub parameters: Vec<Vec<BoundValues>>,
+    /// The bindings of the system itself (names `component.variable`).
+    pub system_parameters: Vec<BoundValues>,
     /// The extracted archive, deleted when the system is dropped (after the components).
     _extracted: Option<tempfile::TempDir>,
 }
@@ -135,6 +137,33 @@ fn systems_beside(path: &Path) -> String {
     }
 }
 
+/// The values of `binding` (of `owner`, for messages) under the names they set.
+fn bound_values(location: &Location, binding: &ParameterBinding, owner: &str) -> Result<BoundValues, String> {
+    let (set, source) = match &binding.values {
+        ParameterValues::File(file) => {
+            let text = location.read(file, &format!("parameter file of {owner}"))?;
+            (
+                read_parameter_set(&text, &location.name(file))?,
+                location.name(file),
+            )
+        }
+        ParameterValues::Inline(set) => (set.clone(), format!("the inline parameter values of {owner}")),
+    };
+    let mapping = match &binding.mapping {
+        None => None,
+        Some(MappingSource::Inline(mapping)) => Some(mapping.clone()),
+        Some(MappingSource::File(file)) => {
+            let text = location.read(file, &format!("parameter mapping of {owner}"))?;
+            Some(read_parameter_mapping(&text, &location.name(file))?)
+        }
+    };
+    Ok(BoundValues {
+        parameters: map_parameters(&set, &binding.prefix, mapping.as_ref(), &source)?,
+        source,
+        units: set.units,
+    })
+}
+
 pub fn load_system(path: &Path) -> Result<LoadedSystem, SimulateError> {
     let location = locate(path)?;
     let at = path.display().to_string();
@@ -159,42 +188,23 @@ pub fn load_system(path: &Path) -> Result<LoadedSystem, SimulateError> {
             .into());
         }
         components.push(Component::load(&c.name, &fmu, &location.name(&c.source))?);
-        let mut bindings = Vec::new();
-        for binding in &c.parameter_bindings {
-            let (set, source) = match &binding.values {
-                ParameterValues::File(file) => {
-                    let text = location.read(file, &format!("parameter file of component '{}'", c.name))?;
-                    (
-                        read_parameter_set(&text, &location.name(file))?,
-                        location.name(file),
-                    )
-                }
-                ParameterValues::Inline(set) => (
-                    set.clone(),
-                    format!("the inline parameter values of component '{}'", c.name),
-                ),
-            };
-            let mapping = match &binding.mapping {
-                None => None,
-                Some(MappingSource::Inline(mapping)) => Some(mapping.clone()),
-                Some(MappingSource::File(file)) => {
-                    let text =
-                        location.read(file, &format!("parameter mapping of component '{}'", c.name))?;
-                    Some(read_parameter_mapping(&text, &location.name(file))?)
-                }
-            };
-            bindings.push(BoundValues {
-                parameters: map_parameters(&set, &binding.prefix, mapping.as_ref(), &source)?,
-                source,
-                units: set.units,
-            });
-        }
+        let bindings = c
+            .parameter_bindings
+            .iter()
+            .map(|b| bound_values(&location, b, &format!("component '{}'", c.name)))
+            .collect::<Result<_, _>>()?;
         parameters.push(bindings);
     }
+    let system_parameters = description
+        .parameter_bindings
+        .iter()
+        .map(|b| bound_values(&location, b, "the system"))
+        .collect::<Result<_, _>>()?;
     Ok(LoadedSystem {
         description,
         components,
         parameters,
+        system_parameters,
         _extracted: location.extracted,
     })
 }

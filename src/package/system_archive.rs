@@ -192,6 +192,7 @@ pub fn closed_loop_system(source: &SystemSource, plant: Plant) -> SystemDescript
             signals,
             guarantee: source.guarantee.clone(),
         }),
+        parameter_bindings: Vec::new(),
         units: Vec::new(),
     }
 }

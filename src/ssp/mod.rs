@@ -31,6 +31,8 @@ pub struct SystemDescription {
     pub connections: Vec<Connection>,
     pub experiment: Experiment,
     pub closed_loop: Option<ClosedLoop>,
+    /// The bindings of the system itself: their names are `component.variable`.
+    pub parameter_bindings: Vec<ParameterBinding>,
     /// The `<ssd:Units>` definitions read (the writer writes the SI definitions of the
     /// units its connectors use, from [`crate::contract::UNITS`]).
     pub units: Vec<UnitDefinition>,

@@ -86,11 +86,12 @@ pub fn read_system(text: &str, file: &str) -> Result<SystemDescription, String> 
             suppress_unit_conversion: flag(c, "suppressUnitConversion", &at)?,
         });
     }
-    if system.child("ParameterBindings").is_some() {
-        return Err(format!(
-            "{file}: parameter bindings of the system itself are not supported; bind the values on each component"
-        ));
-    }
+    let parameter_bindings = system
+        .child("ParameterBindings")
+        .iter()
+        .flat_map(|b| b.children_named("ParameterBinding"))
+        .map(|b| parameter_binding(b, &format!("{file}: the system")))
+        .collect::<Result<_, _>>()?;
     let experiment = match root.child("DefaultExperiment") {
         Some(e) => Experiment {
             start_time: e.attribute("startTime").map_or(Ok(0.0), |v| number(v, file))?,
@@ -116,6 +117,7 @@ pub fn read_system(text: &str, file: &str) -> Result<SystemDescription, String> 
         connections,
         experiment,
         closed_loop,
+        parameter_bindings,
         units: read_unit_definitions(&root, file)?,
     })
 }

@@ -342,6 +342,11 @@ fn units<'a>(used: impl Iterator<Item = &'a str>, what: &str) -> Result<Vec<Unit
 /// SystemStructure.ssd of a system. Every unit a connector uses must be one of
 /// robofmu's.
 pub fn write_system(system: &SystemDescription) -> Result<String, String> {
+    if !system.parameter_bindings.is_empty() {
+        return Err(
+            "parameter bindings of the system itself are not written (bind them on its components)".into(),
+        );
+    }
     let connector_units = system
         .components
         .iter()
