@@ -54,12 +54,12 @@ def unit_element(parent, name, factor=None, **exponents):
     return unit
 
 
-def drive_values(original):
+def drive_values(original, kp_scale):
     """PiDrive's values as given by the other tool (its names and units), and as the FMU takes them."""
     drive = component_parameters(original, "PiDrive")
     given, resolved = {}, dict(drive)
     for i in range(1, N + 1):
-        kp = drive[f"kp[{i}]"] * KP_SCALE
+        kp = drive[f"kp[{i}]"] * kp_scale
         ki = drive[f"ki[{i}]"] / KILO
         xi0 = drive[f"xi0[{i}]"] / MILLI
         given |= {f"Kp_{i}": (kp, "N.m.s/rad"), f"Ki_{i}": (ki, "kN.m/rad"), f"Xi0_{i}": (xi0, "mrad")}
@@ -149,10 +149,13 @@ def write_system(original, out, edit, files):
 @pytest.fixture(scope="module")
 def systems(original, tmp_path_factory):
     """{"others": the hand-written system, "resolved": its values the original way, "libcosim": the
-    hand-written system with PiDrive's mapping resolved (libcosim reads no mappings)}."""
+    hand-written system with PiDrive's mapping resolved (libcosim reads no mappings), "others at start":
+    the hand-written system with PiDrive's values the FMU's start values (the export's), which libcosim
+    runs as it is}."""
     out = tmp_path_factory.mktemp("ssp_from_other_tools")
-    given, resolved = drive_values(original)
+    given, resolved = drive_values(original, KP_SCALE)
     passed_through = {k: v for k, v in resolved.items() if not k.startswith(("kp[", "ki[", "xi0["))}
+    given_at_start, _ = drive_values(original, 1.0)
     gain = task_gain(original)
     rmrc = component_parameters(original, "Rmrc") | gain
 
@@ -177,6 +180,10 @@ def systems(original, tmp_path_factory):
         }),
         "libcosim": write_system(original, out / "libcosim.ssp", inline_rmrc, {
             "resources/PiDrive.ssv": xml_bytes(parameter_set("PiDrive", resolved)),
+        }),
+        "others at start": write_system(original, out / "others_at_start.ssp", hand_written, {
+            "resources/drive_gains.ssv": xml_bytes(drive_ssv(given_at_start, passed_through)),
+            "resources/drive_gains.ssm": xml_bytes(drive_ssm()),
         }),
     }
 
@@ -209,9 +216,12 @@ def test_simulate_runs_the_mapped_values_bit_for_bit_as_the_resolved_ones(robofm
     assert not np.array_equal(others["Manipulator.q[1]"], unchanged["Manipulator.q[1]"])
 
 
-def test_libcosim_runs_the_inline_values_as_simulate_does(robofmu, systems, tmp_path):
-    t, libcosim = libcosim_joint_positions(systems["libcosim"])
-    jacobi = csv_run(robofmu, systems["others"], tmp_path, "--master", "jacobi")
+@pytest.mark.parametrize("libcosims, simulates", [("libcosim", "others"), ("others at start", "others at start")])
+def test_libcosim_runs_the_inline_values_as_simulate_does(robofmu, systems, tmp_path, libcosims, simulates):
+    """libcosim skips the mapped names (with a warning); where their values are the FMU's start values
+    (converted back to rounding), it runs the hand-written file itself as simulate does."""
+    t, libcosim = libcosim_joint_positions(systems[libcosims])
+    jacobi = csv_run(robofmu, systems[simulates], tmp_path, "--master", "jacobi")
     positions = np.column_stack([jacobi[f"Manipulator.q[{i}]"] for i in range(1, N + 1)])
     # libcosim's samples are every LIBCOSIM_SAMPLE_STEPS communication points.
     rows = np.arange(1, len(t) + 1) * LIBCOSIM_SAMPLE_STEPS
