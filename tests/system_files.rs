@@ -6,9 +6,10 @@ use robofmu::contract::{
 };
 use robofmu::control::trajectory::Trajectory;
 use robofmu::ssp::{
-    ClosedLoop, Component, Connection, Connector, ConnectorKind, Experiment, LinearTransformation, Parameter,
-    ParameterBinding, ParameterSet, Role, Signal, SystemDescription, UnitDefinition, read_parameter_set,
-    read_system, write_parameter_set, write_system,
+    ClosedLoop, Component, Connection, Connector, ConnectorKind, Experiment, LinearTransformation,
+    MappingEntry, MappingSource, Parameter, ParameterBinding, ParameterMapping, ParameterSet,
+    ParameterValues, Role, Signal, SystemDescription, UnitDefinition, read_parameter_mapping,
+    read_parameter_set, read_system, write_parameter_set, write_system,
 };
 use std::collections::BTreeMap;
 
@@ -123,6 +124,138 @@ fn a_system_description_reads_back_as_written() {
     assert_eq!(
         read_system(&text, "test.ssd").unwrap(),
         SystemDescription { units, ..system }
+    );
+}
+
+/// An SSD as another tool writes it: other namespace prefixes, values inline under a
+/// prefix with an inline mapping, a mapping file, a binding of the system, units with a
+/// factor and an offset.
+const OTHERS_SSD: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<SystemStructureDescription xmlns="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:c="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:v="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+    xmlns:m="http://ssp-standard.org/SSP1/SystemStructureParameterMapping" version="1.0" name="others">
+  <System name="plant">
+    <ParameterBindings>
+      <ParameterBinding source="resources/all.ssv" prefix="Oven."/>
+    </ParameterBindings>
+    <Elements>
+      <Component name="Oven" source="resources/oven.fmu">
+        <Connectors>
+          <Connector name="T" kind="output"><c:Real unit="degC"/></Connector>
+        </Connectors>
+        <ParameterBindings>
+          <ParameterBinding prefix="p.">
+            <ParameterValues>
+              <v:ParameterSet version="1.0" name="inline">
+                <v:Parameters>
+                  <v:Parameter name="T0"><v:Real value="20" unit="degC"/></v:Parameter>
+                </v:Parameters>
+              </v:ParameterSet>
+            </ParameterValues>
+            <ParameterMapping>
+              <m:ParameterMapping version="1.0">
+                <m:MappingEntry source="p.T0" target="T_start" suppressUnitConversion="true">
+                  <c:LinearTransformation factor="1" offset="273.15"/>
+                </m:MappingEntry>
+              </m:ParameterMapping>
+            </ParameterMapping>
+          </ParameterBinding>
+          <ParameterBinding source="resources/oven.ssv">
+            <ParameterMapping source="resources/oven.ssm"/>
+          </ParameterBinding>
+        </ParameterBindings>
+      </Component>
+    </Elements>
+  </System>
+  <Units>
+    <c:Unit name="degC"><c:BaseUnit K="1" offset="273.15"/></c:Unit>
+  </Units>
+</SystemStructureDescription>
+"#;
+
+#[test]
+fn an_ssd_as_other_tools_write_it_reads_with_its_bindings_mappings_and_units() {
+    let system = read_system(OTHERS_SSD, "others.ssd").unwrap();
+    assert_eq!(
+        system.parameter_bindings,
+        [ParameterBinding {
+            prefix: "Oven.".into(),
+            ..ParameterBinding::file("resources/all.ssv")
+        }]
+    );
+    let oven = &system.components[0];
+    assert_eq!(oven.connectors[0].unit.as_deref(), Some("degC"));
+    let [inline, file] = &oven.parameter_bindings[..] else {
+        panic!("two bindings: {:?}", oven.parameter_bindings)
+    };
+    let ParameterValues::Inline(set) = &inline.values else {
+        panic!("inline values: {inline:?}")
+    };
+    assert_eq!(
+        (set.parameters[0].value, set.parameters[0].unit.as_deref()),
+        (Start::Real(20.0), Some("degC"))
+    );
+    assert_eq!(inline.prefix, "p.");
+    assert_eq!(
+        inline.mapping,
+        Some(MappingSource::Inline(ParameterMapping {
+            entries: vec![MappingEntry {
+                source: "p.T0".into(),
+                target: "T_start".into(),
+                transformation: Some(LinearTransformation {
+                    factor: 1.0,
+                    offset: 273.15
+                }),
+                suppress_unit_conversion: true,
+            }]
+        }))
+    );
+    assert_eq!(
+        file.mapping,
+        Some(MappingSource::File("resources/oven.ssm".into()))
+    );
+    let celsius = UnitDefinition {
+        name: "degC".into(),
+        exponents: [0, 0, 0, 0, 1, 0, 0, 0],
+        factor: 1.0,
+        offset: 273.15,
+    };
+    assert_eq!(system.units, [celsius]);
+    let mapping = read_parameter_mapping(
+        r#"<ssm:ParameterMapping xmlns:ssm="http://ssp-standard.org/SSP1/SystemStructureParameterMapping" version="1.0">
+             <ssm:MappingEntry source="power_kW" target="P"/>
+           </ssm:ParameterMapping>"#,
+        "oven.ssm",
+    )
+    .unwrap();
+    assert_eq!(
+        (
+            mapping.entries[0].source.as_str(),
+            mapping.entries[0].target.as_str()
+        ),
+        ("power_kW", "P")
+    );
+}
+
+#[test]
+fn what_the_reader_does_not_support_is_refused_by_name() {
+    let refused =
+        |from: &str, to: &str| read_system(&OTHERS_SSD.replace(from, to), "others.ssd").unwrap_err();
+    assert!(
+        refused("<c:LinearTransformation factor=\"1\" offset=\"273.15\"/>", "<c:IntegerMappingTransformation/>")
+            .ends_with("mapping entry 'p.T0': ssc:IntegerMappingTransformation is not supported (only ssc:LinearTransformation)")
+    );
+    assert!(
+        refused("<ParameterMapping source=", "<ParameterMapping sourceBase=\"component\" source=")
+            .ends_with("<ssd:ParameterMapping> with sourceBase=\"component\" is not supported; give its source relative to the .ssd")
+    );
+    assert!(
+        refused(
+            "<ParameterBinding source=\"resources/oven.ssv\">",
+            "<ParameterBinding source=\"resources/oven.ssv\"><ParameterValues/>"
+        )
+        .ends_with("a parameter binding has both a source and <ssd:ParameterValues>; give one")
     );
 }
 
