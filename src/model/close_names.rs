@@ -1,4 +1,5 @@
-//! "Did you mean": the names of a robot's tree closest to a name that is not in it.
+//! "Did you mean": the names closest to one that is not among them (a robot's links and
+//! joints, a system's components and their variables).
 
 /// The candidates closest to `name` (compared without case, `-` as `_`), if within a
 /// normalised edit distance of 0.3: the nearest ones only, at most three.
