@@ -3,7 +3,7 @@
 use super::progress_bar::with_progress;
 use super::{USAGE_ERROR, fail};
 use robofmu::design::read_design;
-use robofmu::master::{Extremes, Report, Request, Scheme, plot, simulate};
+use robofmu::master::{Extremes, Report, Request, Scheme, SimulateError, plot, simulate};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -11,7 +11,9 @@ use std::process::ExitCode;
 /// Co-Simulation FMUs, robofmu's or anyone's, with a fixed communication step.
 ///
 /// The wiring comes from the system's connections (with their linear
-/// transformations), parameters from its .ssv files. The Gauss-Seidel sweep order
+/// transformations and unit conversions), parameters from its bindings (.ssv files or
+/// inline values, with prefixes, .ssm or inline mappings and unit conversions). Input
+/// that must change exits with code 2. The Gauss-Seidel sweep order
 /// follows each FMU's ModelStructure; an algebraic loop (an output without
 /// dependencies counts as depending on every input) is broken by a one-step delay,
 /// with a warning that names it. Every status worse than fmi2Warning and every
@@ -92,7 +94,8 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
     let report = with_progress(|progress| simulate(&request, progress));
     let report = match report {
         Ok(report) => report,
-        Err(message) => return fail(message, 1),
+        Err(SimulateError::Usage(message)) => return fail(message, USAGE_ERROR),
+        Err(SimulateError::Failed(message)) => return fail(message, 1),
     };
     for message in report.broken_loops.iter().chain(&report.warnings) {
         eprintln!("robofmu: warning: {message}");

@@ -263,7 +263,7 @@ impl Practical {
             settle: None,
             strict: false,
         };
-        let report = master::simulate(&request, progress)?;
+        let report = master::simulate(&request, progress).map_err(|e| e.to_string())?;
         let tracking = report
             .tracking
             .ok_or("the exported system has no closed-loop annotation")?;
