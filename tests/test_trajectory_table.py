@@ -2,8 +2,9 @@
 (examples/ur5_waypoints.csv, seven pose waypoints of the UR5; examples/panda_moveit_joints.csv, a
 seven-point MoveIt joint trajectory of the Panda) tracks within 1 mm in both systems. Independent
 oracles: the Trajectory FMU (run by fmpy) against scipy's CubicSpline through the same samples
-(clamped for a held table, periodic for a repeated one), and the joint table's task coordinates
-against Pinocchio's forward kinematics of its rows.
+(clamped for a held table, periodic for a repeated one), the joint table's task coordinates
+against Pinocchio's forward kinematics of its rows, and the co-simulated loop against the
+continuous one (Pinocchio + Radau, robofmu_scripts.reference).
 """
 
 import csv
@@ -15,6 +16,7 @@ from fmpy import simulate_fmu
 from scipy.interpolate import CubicSpline
 
 from conftest import ERD_ROBOTS_DIR, REPO_ROOT, checked_run, simulate
+from robofmu_scripts import reference
 from robofmu_scripts.reference import RobotReference
 
 EXAMPLES = REPO_ROOT / "examples"
@@ -56,6 +58,24 @@ def test_a_seven_sample_table_tracks_within_a_millimetre(robofmu, exports, arm, 
     assert summary["failure"] is None, summary["failure"]
     position = summary["tracking"]["position_error"]["max"]
     assert position <= POSITION_BOUND, f"{arm} {kind}: max position error {position:.3e} m over the whole run"
+
+
+@pytest.mark.parametrize("end", ["hold", "repeat"])
+def test_the_table_loop_approaches_the_continuous_loop(robofmu, exports, end, tmp_path):
+    """The UR5's System over one pass of its table (and into the repeat or the hold after it): the
+    co-simulated joint positions approach the continuous loop's at least as O(h)."""
+    out, _ = exports("ur5", end)
+    system = out / "ur5_System.ssp"
+    stop = 7.0
+    expected = reference.system_loop(system).simulate(np.arange(0, round(stop / 0.01) + 1) * 0.01)
+    errors = []
+    for step in (1e-3, 5e-4):
+        csv_path = tmp_path / f"h{step}.csv"
+        simulate(robofmu, system, "--stop", stop, "--step", step, "--csv", csv_path, "--record-every", round(0.01 / step))
+        data = np.genfromtxt(csv_path, delimiter=",", names=True, deletechars="")
+        q = np.column_stack([data[f"Manipulator.q[{i}]"] for i in range(1, 7)])
+        errors.append(np.abs(q - expected.q).max())
+    assert errors[0] / errors[1] > 1.6 and errors[0] < 1e-4, f"{end}: max |q - q_reference| {errors} rad at h = 1, 0.5 ms"
 
 
 def trajectory_outputs(out, arm, stop):

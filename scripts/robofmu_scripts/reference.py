@@ -30,15 +30,17 @@ import tempfile
 import xml.etree.ElementTree as ElementTree
 import zipfile
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
 from scipy.integrate import solve_ivp
+from scipy.interpolate import CubicSpline
 
 TASK_DIMENSIONS = {"pose": 6, "position": 3, "planar-xy": 2, "planar-xz": 2, "planar-yz": 2}
 PLANAR_TASK_ROWS = {"planar-xy": [0, 1], "planar-xz": [0, 2], "planar-yz": [1, 2]}
-SHAPES = {"constant": 0, "circle": 1, "quintic": 2}
+SHAPES = {"constant": 0, "circle": 1, "quintic": 2, "table": 3}
 
 
 def wrap_angle(angle):
@@ -169,9 +171,34 @@ def quintic(u, duration):
 
 
 @dataclass(frozen=True)
+class Table:
+    """A table trajectory as the Trajectory FMU carries it (export.json): samples from time 0, the
+    cubic spline through them (scipy's, zero end velocities when held, periodic when repeated)."""
+
+    time: np.ndarray
+    points: np.ndarray
+    end: str
+
+    @cached_property
+    def spline(self):
+        return CubicSpline(self.time, self.points, bc_type="clamped" if self.end == "hold" else "periodic")
+
+    def __call__(self, elapsed):
+        """xd, xd_dot, xd_ddot `elapsed` seconds after the start; at rest on the first sample before
+        it, and on the last after a held table's end."""
+        duration = self.time[-1]
+        if self.end == "repeat" and elapsed > 0.0:
+            elapsed %= duration
+        elif not 0.0 < elapsed < duration:
+            zero = np.zeros(self.points.shape[1])
+            return self.spline(min(max(elapsed, 0.0), duration)), zero, zero.copy()
+        return self.spline(elapsed), self.spline(elapsed, 1), self.spline(elapsed, 2)
+
+
+@dataclass(frozen=True)
 class Trajectory:
     """The Trajectory FMU's formulas: constant x0, a circle about x0 (its radius grown over `ramp`
-    seconds by the quintic blend), or a quintic x0 -> x1."""
+    seconds by the quintic blend), a quintic x0 -> x1, or a table from t_start on."""
 
     shape: str
     x0: np.ndarray
@@ -182,6 +209,7 @@ class Trajectory:
     t_start: float = 0.0
     duration: float = 1.0
     ramp: float = 0.0
+    table: Table | None = None
 
     def __call__(self, t):
         """xd, xd_dot, xd_ddot at time t."""
@@ -213,6 +241,8 @@ class Trajectory:
             s, s_dot, s_ddot = quintic((t - self.t_start) / self.duration, self.duration)
             delta = self.x1 - self.x0
             return self.x0 + delta * s, delta * s_dot, delta * s_ddot
+        if self.shape == "table":
+            return self.table(t - self.t_start)
         raise ValueError(f"unknown shape {self.shape!r}; one of {', '.join(SHAPES)}")
 
 
@@ -443,6 +473,15 @@ class SystemLoop:
         return loop.simulate(self.q0, t_eval, qd0=self.qd0, xi0=self.xi0, rtol=rtol, atol=atol)
 
 
+def exported_table(settings):
+    """The Table of a Trajectory FMU's export.json, or None when it was exported without one."""
+    trajectory = settings["parameters"]["trajectory"]
+    if trajectory["shape"] != "table":
+        return None
+    return Table(time=np.array(trajectory["time"], dtype=float), points=np.array(trajectory["points"], dtype=float),
+                 end=trajectory["end"])
+
+
 def system_loop(ssp_path, settings=None):
     """The reference of a system `robofmu export` wrote (_System or _DrivenSystem), from the system
     alone; `settings` ({"COMPONENT.VARIABLE": value}) change values as `robofmu simulate --set` does."""
@@ -456,6 +495,7 @@ def system_loop(ssp_path, settings=None):
         radius=trajectory["radius"], period=trajectory["period"],
         circle_axes=(trajectory["circle_axis1"], trajectory["circle_axis2"]), t_start=trajectory["t_start"],
         duration=trajectory["duration"], ramp=trajectory["ramp"],
+        table=exported_table(by_unit["Trajectory"]["settings"]),
     )
     gains = Gains(kp=vector(drive, "kp"), ki=vector(drive, "ki"), gamma=vector(drive, "gamma"), K=vector(rmrc, "K"),
                   damping=rmrc["damping"], k0=rmrc["k0"], q_rest=vector(rmrc, "q_rest"))
