@@ -1,11 +1,13 @@
-"""The README runs as written. Every command of its code blocks is run here verbatim, in the README's
-order, from the repository root with `robofmu` on PATH (target/release, where `cargo install --path
-.` would put a copy); the Python scripts run again from another folder; every synopsis names only
-options its command's --help lists; and no code block holds a command this file does not know."""
+"""The README runs as written. Every command of its code blocks is run here verbatim, in the
+README's order, from the repository root (its fmus/ as on a fresh clone) with `robofmu` on PATH
+(target/release, where `cargo install --path .` would put a copy); the Python scripts run again
+from another folder; every synopsis names only options its command's --help lists; and no code
+block holds a command this file does not know."""
 
 import os
 import re
 import shlex
+import shutil
 import subprocess
 import sys
 
@@ -73,6 +75,17 @@ def runnable():
 
 def synopses():
     return [(line, command) for line, command in readme_commands() if SYNOPSIS.search(command)]
+
+
+@pytest.fixture(scope="module", autouse=True)
+def fresh_output_folder():
+    """fmus/, where the README's commands write, as on a fresh clone: an existing one (exports of
+    another build, which export would rightly refuse to overwrite) is moved to target/."""
+    fmus = REPO_ROOT / "fmus"
+    if fmus.exists():
+        kept = REPO_ROOT / "target" / "fmus-before-readme-test"
+        shutil.rmtree(kept, ignore_errors=True)
+        fmus.rename(kept)
 
 
 def environment():
