@@ -153,18 +153,9 @@ impl Unit for DrivenManipulator {
 
     fn do_step(&mut self, v: &mut Values, time: f64, h: f64, log: &mut dyn Log) -> Result<(), String> {
         self.plant.limit.watch(v, |v, i| self.demand(v, i), time, log);
-        // ROS2 with the friction in W is L-stable: no friction limit on the substep.
-        let (_, fixed_step) = self.plant.substeps(v, h, f64::INFINITY)?;
-        let mut control = StepControl {
-            tolerance: v.reals[self.tolerance],
-            max_step: v.reals[self.plant.max_step],
-            fixed_step,
-            next_substep: v.reals[self.next_substep],
-        };
+        let mut control = StepControl::of(&self.plant, v, self.tolerance, self.next_substep, h)?;
         let state = [self.plant.q.clone(), self.plant.qd.clone(), self.xi.clone()];
-        for (part, range) in state.iter().enumerate() {
-            self.integrator.y[part].copy_from_slice(&v.reals[range.clone()]);
-        }
+        self.integrator.load(v, &state);
         let forces = PiTorque {
             vd: &v.reals[self.vd.clone()],
             gains: &self.gains,
@@ -174,9 +165,7 @@ impl Unit for DrivenManipulator {
         self.integrator
             .step(&self.robot, &mut self.ws, &forces, &mut control, time, h)?;
         v.reals[self.next_substep] = control.next_substep;
-        for (part, range) in state.into_iter().enumerate() {
-            v.reals[range].copy_from_slice(self.integrator.y[part].as_slice());
-        }
+        self.integrator.store(v, &state);
         self.plant.finish_step(&self.robot, v, time, h, log)?;
         self.update_outputs(v, time + h, log);
         Ok(())

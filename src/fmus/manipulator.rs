@@ -214,25 +214,14 @@ impl Manipulator {
 
     /// ROS2 steps with the friction's damping in W, with the torque in `stages.tau`.
     fn rosenbrock(&mut self, v: &mut Values, time: f64, h: f64) -> Result<(), String> {
-        // L-stable: no friction limit on the substep.
-        let (_, fixed_step) = self.plant.substeps(v, h, f64::INFINITY)?;
-        let mut control = StepControl {
-            tolerance: v.reals[self.tolerance],
-            max_step: v.reals[self.plant.max_step],
-            fixed_step,
-            next_substep: v.reals[self.next_substep],
-        };
+        let mut control = StepControl::of(&self.plant, v, self.tolerance, self.next_substep, h)?;
         let state = [self.plant.q.clone(), self.plant.qd.clone()];
-        for (part, range) in state.iter().enumerate() {
-            self.stiff.y[part].copy_from_slice(&v.reals[range.clone()]);
-        }
+        self.stiff.load(v, &state);
         let forces = HeldTorque(&self.stages.tau);
         self.stiff
             .step(&self.robot, &mut self.ws, &forces, &mut control, time, h)?;
         v.reals[self.next_substep] = control.next_substep;
-        for (part, range) in state.into_iter().enumerate() {
-            v.reals[range].copy_from_slice(self.stiff.y[part].as_slice());
-        }
+        self.stiff.store(v, &state);
         Ok(())
     }
 }

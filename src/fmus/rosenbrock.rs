@@ -21,11 +21,13 @@
 //! far that M or D_f have changed by more than about 1 % or 10 %. `tolerance` = 0 takes
 //! fixed steps of max_step.
 
-use super::plant_state::MAX_SUBSTEPS;
+use super::plant_state::{MAX_SUBSTEPS, PlantState};
+use crate::contract::Values;
 use crate::dynamics::{aba, crba};
 use crate::model::Robot;
 use crate::workspace::Workspace;
 use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
+use std::ops::Range;
 
 /// gamma of the ROS2 method: 1 + 1/sqrt(2) makes it L-stable.
 const ROS2_GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
@@ -188,7 +190,42 @@ pub struct StepControl {
     pub next_substep: f64,
 }
 
+impl StepControl {
+    /// The control of a communication step `h` of `plant`, from the unit's values of its
+    /// `tolerance` and `next_substep`.
+    pub fn of(
+        plant: &PlantState,
+        v: &Values,
+        tolerance: usize,
+        next_substep: usize,
+        h: f64,
+    ) -> Result<Self, String> {
+        // L-stable: no friction limit on the substep.
+        let (_, fixed_step) = plant.substeps(v, h, f64::INFINITY)?;
+        Ok(StepControl {
+            tolerance: v.reals[tolerance],
+            max_step: v.reals[plant.max_step],
+            fixed_step,
+            next_substep: v.reals[next_substep],
+        })
+    }
+}
+
 impl Ros2 {
+    /// Sets `y` to the values at `parts` (q, qd and, with an integral, xi).
+    pub fn load(&mut self, v: &Values, parts: &[Range<usize>]) {
+        for (y, range) in self.y.iter_mut().zip(parts) {
+            y.copy_from_slice(&v.reals[range.clone()]);
+        }
+    }
+
+    /// Writes `y` back to the values at `parts`.
+    pub fn store(&self, v: &mut Values, parts: &[Range<usize>]) {
+        for (y, range) in self.y.iter().zip(parts) {
+            v.reals[range.clone()].copy_from_slice(y.as_slice());
+        }
+    }
+
     /// For `n` joints, with a drive integral xi or without.
     pub fn new(n: usize, integral: bool) -> Self {
         let vector = || DVector::zeros(n);
