@@ -12,6 +12,7 @@ mod export_settings;
 mod log_categories;
 mod loop_parameters;
 mod model_description;
+mod model_description_fmi3;
 mod physical_units;
 mod resources;
 mod signal;
@@ -25,10 +26,11 @@ pub use export_settings::{ExportSettings, SETTINGS_FILE, URDF_FILE, drives_sha25
 pub use log_categories::LOG_CATEGORIES;
 pub use loop_parameters::{DriveGains, LOOP_UNITS, LoopParameters, pi_totals};
 pub use model_description::DEFAULT_STEP_SIZE;
+pub use model_description_fmi3::TIME_REFERENCE;
 pub use physical_units::{BaseUnit, Gain, Quantity, UNITS, base_unit, joint_unit};
 pub use resources::{CheckedResources, Description};
 pub use signal::{Elements, Measure, Signal, TableBuilder};
 pub use unit_kind::UnitKind;
 pub use variables::{
-    Access, Causality, Settable, Start, ValueType, Values, Variability, Variable, VariableTable,
+    Access, Causality, Group, Settable, Start, ValueType, Values, Variability, Variable, VariableTable,
 };

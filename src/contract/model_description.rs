@@ -3,7 +3,7 @@
 
 use super::log_categories::LOG_CATEGORIES;
 use super::physical_units::{BaseUnit, base_unit};
-use super::variables::{Causality, Start, Variability, VariableTable};
+use super::variables::{Causality, Start, Variability, Variable, VariableTable};
 use serde::Serialize;
 use sha2::{Digest, Sha256};
 use std::collections::BTreeSet;
@@ -69,7 +69,7 @@ struct CoSimulation {
 }
 
 #[derive(Serialize)]
-struct UnitDefinitions {
+pub(super) struct UnitDefinitions {
     #[serde(rename = "Unit")]
     units: Vec<Unit>,
 }
@@ -83,7 +83,7 @@ struct Unit {
 }
 
 #[derive(Serialize)]
-struct LogCategories {
+pub(super) struct LogCategories {
     #[serde(rename = "Category")]
     categories: Vec<Category>,
 }
@@ -97,7 +97,7 @@ struct Category {
 }
 
 #[derive(Serialize)]
-struct DefaultExperiment {
+pub(super) struct DefaultExperiment {
     #[serde(rename = "@startTime")]
     start_time: f64,
     #[serde(rename = "@stepSize")]
@@ -182,6 +182,63 @@ struct Unknown {
     dependencies: Option<String>,
 }
 
+impl UnitDefinitions {
+    /// The units `table`'s variables use, by name.
+    pub(super) fn of(table: &VariableTable) -> UnitDefinitions {
+        let used_units: BTreeSet<&str> = table.variables.iter().filter_map(|v| v.unit).collect();
+        let units = used_units
+            .into_iter()
+            .map(|name| Unit {
+                name: name.into(),
+                base_unit: base_unit(name).expect("every unit a variable uses is declared"),
+            })
+            .collect();
+        UnitDefinitions { units }
+    }
+}
+
+impl LogCategories {
+    pub(super) fn declared() -> LogCategories {
+        LogCategories {
+            categories: LOG_CATEGORIES
+                .iter()
+                .map(|&(name, description)| Category { name, description })
+                .collect(),
+        }
+    }
+}
+
+impl DefaultExperiment {
+    pub(super) fn suggested() -> DefaultExperiment {
+        DefaultExperiment {
+            start_time: 0.0,
+            step_size: DEFAULT_STEP_SIZE,
+        }
+    }
+}
+
+/// The causality, variability and initial attributes of `v`, the same in FMI 2.0 and 3.0.
+pub(super) fn attributes(v: &Variable) -> (&'static str, &'static str, Option<&'static str>) {
+    let causality = match v.causality {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+    };
+    let variability = match v.variability {
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    };
+    let initial = match v.causality {
+        Causality::Parameter => Some("exact"),
+        Causality::Output | Causality::Local => Some("calculated"),
+        Causality::Input => None,
+    };
+    (causality, variability, initial)
+}
+
 /// The modelDescription.xml text and its GUID, a hash of the description itself and
 /// of `resources` (the bytes of what the FMU reads besides its settings).
 pub(super) fn model_description(
@@ -192,27 +249,14 @@ pub(super) fn model_description(
 ) -> (String, String) {
     let variables = table.variables.iter().map(|v| {
         let has_start = v.has_start();
+        let (causality, variability, initial) = attributes(v);
         ScalarVariable {
             name: v.name.clone(),
             value_reference: v.vr,
             description: v.description.clone(),
-            causality: match v.causality {
-                Causality::Parameter => "parameter",
-                Causality::Input => "input",
-                Causality::Output => "output",
-                Causality::Local => "local",
-            },
-            variability: match v.variability {
-                Variability::Fixed => "fixed",
-                Variability::Tunable => "tunable",
-                Variability::Discrete => "discrete",
-                Variability::Continuous => "continuous",
-            },
-            initial: match v.causality {
-                Causality::Parameter => Some("exact"),
-                Causality::Output | Causality::Local => Some("calculated"),
-                Causality::Input => None,
-            },
+            causality,
+            variability,
+            initial,
             real: match v.start {
                 Start::Real(x) => Some(RealType {
                     unit: v.unit,
@@ -234,14 +278,6 @@ pub(super) fn model_description(
             },
         }
     });
-    let used_units: BTreeSet<&str> = table.variables.iter().filter_map(|v| v.unit).collect();
-    let units = used_units
-        .into_iter()
-        .map(|name| Unit {
-            name: name.into(),
-            base_unit: base_unit(name).expect("every unit a variable uses is declared"),
-        })
-        .collect();
     let outputs: Vec<Unknown> = table
         .variables
         .iter()
@@ -287,17 +323,9 @@ pub(super) fn model_description(
             can_serialize_fmu_state: true,
             provides_directional_derivative: false,
         },
-        unit_definitions: UnitDefinitions { units },
-        log_categories: LogCategories {
-            categories: LOG_CATEGORIES
-                .iter()
-                .map(|&(name, description)| Category { name, description })
-                .collect(),
-        },
-        default_experiment: DefaultExperiment {
-            start_time: 0.0,
-            step_size: DEFAULT_STEP_SIZE,
-        },
+        unit_definitions: UnitDefinitions::of(table),
+        log_categories: LogCategories::declared(),
+        default_experiment: DefaultExperiment::suggested(),
         model_variables: ModelVariables {
             variables: variables.collect(),
         },
@@ -326,7 +354,8 @@ pub(super) fn model_description(
     (render(&document), document.guid)
 }
 
-fn render(document: &ModelDescription) -> String {
+/// The indented XML text of `document`, ending in a newline.
+pub(super) fn render(document: &impl Serialize) -> String {
     let config = serde_xml_rs::SerdeXml::new().emitter(xml::EmitterConfig::new().perform_indent(true));
     let mut text = config.to_string(document).expect("the description serializes");
     text.push('\n');

@@ -4,6 +4,7 @@
 
 use super::export_settings::{ExportSettings, SETTINGS_FILE, URDF_FILE, sha256_hex};
 use super::model_description::model_description;
+use super::model_description_fmi3::model_description_fmi3;
 use super::variables::{Start, VariableTable};
 use crate::kinematics::TaskSpace;
 use crate::model::Robot;
@@ -13,6 +14,8 @@ pub struct Description {
     pub xml: String,
     pub guid: String,
     pub table: VariableTable,
+    /// The FMI 3.0 description of the same unit, whose instantiation token is `guid`.
+    pub xml_fmi3: String,
 }
 
 impl Description {
@@ -53,8 +56,15 @@ impl Description {
             robot.root_link,
             robot.tip_link
         );
-        let (xml, guid) = model_description(&settings.model_identifier(), &description, &table, &resources);
-        Ok(Description { xml, guid, table })
+        let model_identifier = settings.model_identifier();
+        let (xml, guid) = model_description(&model_identifier, &description, &table, &resources);
+        let xml_fmi3 = model_description_fmi3(&model_identifier, &description, &table, &guid);
+        Ok(Description {
+            xml,
+            guid,
+            table,
+            xml_fmi3,
+        })
     }
 }
 

@@ -4,7 +4,7 @@
 //! and task.
 
 use super::physical_units::{Gain, Quantity, joint_gain_unit, joint_inertia_unit, joint_unit, task_unit};
-use super::variables::{Causality, Start, Variability, Variable, VariableTable};
+use super::variables::{Causality, Group, Start, Variability, Variable, VariableTable};
 use crate::kinematics::TaskSpace;
 use crate::model::Robot;
 use std::ops::Range;
@@ -120,6 +120,13 @@ impl<'a> TableBuilder<'a> {
             Elements::Components(names) => names.len(),
         };
         let first = self.table.count(start(0).value_type());
+        let variables = self.table.variables.len()..self.table.variables.len() + len;
+        self.table.groups.push(Group {
+            name: signal.name,
+            description: signal.description,
+            array: signal.elements != Elements::Scalar,
+            variables,
+        });
         for i in 0..len {
             let name = if signal.elements == Elements::Scalar {
                 signal.name.to_owned()

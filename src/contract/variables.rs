@@ -124,9 +124,30 @@ impl Access {
     }
 }
 
+/// One declared signal: a scalar, or the elements `name[1]..name[k]` of a vector,
+/// which FMI 2.0 lists one by one and FMI 3.0 as one array variable.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Group {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub array: bool,
+    /// The table indices of its elements, in order.
+    pub variables: Range<usize>,
+}
+
+impl Group {
+    /// Its FMI 3.0 value reference, given its place `k` among the table's groups: they
+    /// count from 1 (0 is left for the independent variable `time`).
+    pub fn reference(k: usize) -> u32 {
+        k as u32 + 1
+    }
+}
+
 #[derive(Clone, Debug, Default)]
 pub struct VariableTable {
     pub variables: Vec<Variable>,
+    /// The declared signals, in table order; together they cover `variables`.
+    pub groups: Vec<Group>,
     /// Per value type, the table index of each value reference.
     index: [Vec<usize>; 3],
 }
@@ -177,6 +198,19 @@ impl VariableTable {
     pub fn find(&self, value_type: ValueType, vr: u32) -> Option<&Variable> {
         let k = *self.index[value_type as usize].get(vr as usize)?;
         Some(&self.variables[k])
+    }
+
+    /// The group with FMI 3.0 value reference `vr` (see [`Group::reference`]).
+    pub fn group(&self, vr: u32) -> Option<&Group> {
+        self.groups.get((vr as usize).checked_sub(1)?)
+    }
+
+    /// The value type of `group` and the store indices of its elements (their FMI 2.0
+    /// value references, consecutive).
+    pub fn group_values(&self, group: &Group) -> (ValueType, Range<usize>) {
+        let first = &self.variables[group.variables.start];
+        let start = first.vr as usize;
+        (first.value_type(), start..start + group.variables.len())
     }
 
     /// Fresh value stores holding every start value.

@@ -36,7 +36,7 @@ pub fn write_fmu(
     out_dir: &Path,
 ) -> Result<ExportedFmu, String> {
     let id = settings.model_identifier();
-    let Description { xml, guid, table } = description;
+    let Description { xml, guid, table, .. } = description;
     settings.guid = guid.clone();
     std::fs::create_dir_all(out_dir).map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
     let path = out_dir.join(format!("{id}.fmu"));
