@@ -1,47 +1,20 @@
 //! The FMI 2.0 Co-Simulation C API. Every function converts its pointers, checks
-//! them, and delegates to a safe [`Instance`] method; a Rust panic is caught here
-//! and becomes fmi2Fatal with a log line, never an unwind into the importer.
+//! them, and delegates to a safe method of the instance `fmi_core` shares with FMI
+//! 3.0; a Rust panic is caught there and becomes fmi2Fatal with a log line, never an
+//! unwind into the importer.
 
-mod instance;
 mod logger;
 mod resources;
-mod snapshot;
-mod state_machine;
 pub mod types;
 
-use instance::{CallResult, Instance};
-use logger::Logger;
-use snapshot::Snapshot;
-use state_machine::{Call, State};
-use std::ffi::{CStr, c_char, c_int};
-use std::panic::{AssertUnwindSafe, catch_unwind};
+use crate::contract::{Access, ValueType};
+use crate::fmi_core::{self, Call, CallResult, Logger, null_argument, slice, slice_mut, string};
+use logger::Fmi2Importer;
+use resources::resource_dir;
+use std::ffi::{c_char, c_int};
 use types::*;
 
-use crate::contract::{Access, ValueType};
-
-thread_local! {
-    /// This thread is inside an FMI call, whose panic becomes fmi2Fatal and a log line.
-    static IN_CALL: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
-}
-
-/// Runs `f` as the body of an FMI call: a panic inside is caught and logged by the
-/// caller, and its message stays off the host's stderr (the default panic output is
-/// kept for panics anywhere else in the process).
-fn guarded<R>(f: impl FnOnce() -> R) -> std::thread::Result<R> {
-    static HOOK: std::sync::Once = std::sync::Once::new();
-    HOOK.call_once(|| {
-        let default = std::panic::take_hook();
-        std::panic::set_hook(Box::new(move |info| {
-            if !IN_CALL.with(|c| c.get()) {
-                default(info);
-            }
-        }));
-    });
-    let outer = IN_CALL.with(|c| c.replace(true));
-    let result = catch_unwind(AssertUnwindSafe(f));
-    IN_CALL.with(|c| c.set(outer));
-    result
-}
+type Instance = fmi_core::Instance<Fmi2Importer>;
 
 /// Runs `body` on the instance behind `c`, catching panics.
 fn with_instance(
@@ -50,67 +23,7 @@ fn with_instance(
     call: Call,
     body: impl FnOnce(&mut Instance) -> CallResult,
 ) -> Status {
-    if c.is_null() {
-        return Status::Error;
-    }
-    // SAFETY: a non-null component is a pointer this library returned from fmi2Instantiate.
-    let instance = unsafe { &mut *(c as *mut Instance) };
-    match guarded(|| instance.call(function, call, body)) {
-        Ok(status) => status,
-        Err(payload) => {
-            let reason = payload
-                .downcast_ref::<&str>()
-                .map(|s| s.to_string())
-                .or_else(|| payload.downcast_ref::<String>().cloned())
-                .unwrap_or_else(|| "unknown panic".into());
-            instance.state = State::Fatal;
-            instance.logger.log(
-                Status::Fatal,
-                0,
-                format_args!("{function}: internal error: {reason}"),
-            );
-            Status::Fatal
-        }
-    }
-}
-
-/// A slice from a C array, `None` when the pointer is null but elements are promised.
-///
-/// # Safety
-/// A non-null `ptr` points to `n` elements.
-unsafe fn slice<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        Some(&[])
-    } else if ptr.is_null() {
-        None
-    } else {
-        // SAFETY: the caller promises n elements.
-        Some(unsafe { std::slice::from_raw_parts(ptr, n) })
-    }
-}
-
-/// # Safety
-/// A non-null `ptr` points to `n` writable elements.
-unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        Some(&mut [])
-    } else if ptr.is_null() {
-        None
-    } else {
-        // SAFETY: the caller promises n writable elements.
-        Some(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
-    }
-}
-
-fn null_argument(what: &str) -> CallResult {
-    Err(Instance::fail(format!("{what} is a null pointer")))
-}
-
-/// # Safety
-/// A non-null `s` is a NUL-terminated string.
-unsafe fn string(s: FmiString) -> Option<String> {
-    // SAFETY: as promised by the caller.
-    (!s.is_null()).then(|| unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned())
+    fmi_core::with_instance(c, function, call, body)
 }
 
 #[unsafe(no_mangle)]
@@ -140,32 +53,45 @@ pub unsafe extern "C" fn fmi2Instantiate(
     }
     // SAFETY: a non-null callback struct, copied as the importer may free it.
     let callbacks = unsafe { *functions };
-    let result = guarded(|| {
+    let result = fmi_core::guarded(|| {
         // SAFETY: C strings from the importer.
         let (name, guid, location) =
             unsafe { (string(instance_name), string(guid), string(resource_location)) };
         let name = name.unwrap_or_default();
-        let refuse = |message: String| {
-            let logger = Logger {
+        let logger = |logging_on| {
+            let importer = Fmi2Importer {
                 instance_name: std::ffi::CString::new(name.replace('\0', " ")).expect("NULs replaced"),
                 callbacks,
-                logging_on: true,
-                enabled: [true; 4],
             };
-            logger.log(Status::Error, 0, format_args!("fmi2Instantiate: {message}"));
+            Logger::new(importer, logging_on)
+        };
+        let refuse = |logger: Logger<Fmi2Importer>, message: String| {
+            Logger {
+                logging_on: true,
+                ..logger
+            }
+            .log(Status::Error, 0, format_args!("fmi2Instantiate: {message}"));
             std::ptr::null_mut()
         };
         if fmu_type != CO_SIMULATION {
-            return refuse(format!(
-                "fmuType {fmu_type} is not fmi2CoSimulation (1): this is a Co-Simulation FMU"
-            ));
+            return refuse(
+                logger(true),
+                format!("fmuType {fmu_type} is not fmi2CoSimulation (1): this is a Co-Simulation FMU"),
+            );
         }
         let (Some(guid), Some(location)) = (guid, location) else {
-            return refuse("fmuGUID and fmuResourceLocation must not be null".into());
+            return refuse(
+                logger(true),
+                "fmuGUID and fmuResourceLocation must not be null".into(),
+            );
         };
-        match Instance::instantiate(&name, &guid, &location, callbacks, logging_on != FALSE) {
+        let dir = match resource_dir(&location) {
+            Ok(dir) => dir,
+            Err(message) => return refuse(logger(true), message),
+        };
+        match Instance::instantiate(&guid, &dir, logger(logging_on != FALSE)) {
             Ok(instance) => Box::into_raw(instance) as Component,
-            Err((_, message)) => refuse(message),
+            Err((logger, message)) => refuse(logger, message),
         }
     });
     result.unwrap_or(std::ptr::null_mut())
@@ -175,11 +101,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
 /// `c` came from fmi2Instantiate and is not used afterwards.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: Component) {
-    if !c.is_null() {
-        // SAFETY: the box this library leaked in fmi2Instantiate.
-        let instance = unsafe { Box::from_raw(c as *mut Instance) };
-        let _ = guarded(move || drop(instance));
-    }
+    // SAFETY: as the caller promises.
+    unsafe { fmi_core::free_instance::<Fmi2Importer>(c) }
 }
 
 /// # Safety
@@ -193,15 +116,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 ) -> Status {
     with_instance(c, "fmi2SetDebugLogging", Call::SetDebugLogging, |inst| {
         // SAFETY: n category strings.
-        let Some(list) = (unsafe { slice(categories, n) }) else {
-            return null_argument("categories");
-        };
-        // SAFETY: each a C string.
-        let names: Option<Vec<String>> = list.iter().map(|&s| unsafe { string(s) }).collect();
-        let Some(names) = names else {
-            return null_argument("a category name");
-        };
-        inst.set_debug_logging(logging_on != FALSE, &names)
+        unsafe { fmi_core::set_debug_logging(inst, logging_on != FALSE, n, categories) }
     })
 }
 
@@ -266,7 +181,9 @@ macro_rules! getter_setter {
                 else {
                     return null_argument("vr or value");
                 };
-                inst.get($value_type, vrs, out, |v, k| $to_c(v.$store[k]))
+                inst.get($value_type, vrs.iter().copied(), out, |v, k| {
+                    $to_c(v.$store[k])
+                })
             })
         }
 
@@ -286,7 +203,7 @@ macro_rules! getter_setter {
                 };
                 inst.set(
                     $value_type,
-                    vrs,
+                    vrs.iter().copied(),
                     new,
                     |v, k, x: $c_type| {
                         let x = $from_c(x);
@@ -374,19 +291,9 @@ pub unsafe extern "C" fn fmi2SetString(
 /// FMI 2.0 calling conventions.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuState) -> Status {
-    with_instance(c, "fmi2GetFMUstate", Call::FmuState, |inst| {
-        if state.is_null() {
-            return null_argument("FMUstate");
-        }
-        // SAFETY: a writable FMUstate slot; non-null contents are a snapshot we made.
-        unsafe {
-            if (*state).is_null() {
-                *state = Box::into_raw(Box::new(inst.snapshot())) as FmuState;
-            } else {
-                inst.snapshot_into(&mut *(*state as *mut Snapshot));
-            }
-        }
-        Ok(Status::Ok)
+    // SAFETY: as the importer promises.
+    with_instance(c, "fmi2GetFMUstate", Call::FmuState, |inst| unsafe {
+        fmi_core::get_fmu_state(inst, state)
     })
 }
 
@@ -394,12 +301,9 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuState) -> 
 /// FMI 2.0 calling conventions.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuState) -> Status {
-    with_instance(c, "fmi2SetFMUstate", Call::FmuState, |inst| {
-        if state.is_null() {
-            return null_argument("FMUstate");
-        }
-        // SAFETY: an FMUstate made by fmi2GetFMUstate or fmi2DeSerializeFMUstate.
-        inst.restore(unsafe { &*(state as *const Snapshot) })
+    // SAFETY: as the importer promises.
+    with_instance(c, "fmi2SetFMUstate", Call::FmuState, |inst| unsafe {
+        fmi_core::set_fmu_state(inst, state)
     })
 }
 
@@ -407,15 +311,9 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuState) -> Statu
 /// FMI 2.0 calling conventions.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: Component, state: *mut FmuState) -> Status {
-    with_instance(c, "fmi2FreeFMUstate", Call::FmuState, |_| {
-        // SAFETY: a slot holding null or a snapshot this library allocated.
-        unsafe {
-            if !state.is_null() && !(*state).is_null() {
-                drop(Box::from_raw(*state as *mut Snapshot));
-                *state = std::ptr::null_mut();
-            }
-        }
-        Ok(Status::Ok)
+    // SAFETY: as the importer promises.
+    with_instance(c, "fmi2FreeFMUstate", Call::FmuState, |_| unsafe {
+        fmi_core::free_fmu_state(state)
     })
 }
 
@@ -427,13 +325,9 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     state: FmuState,
     size: *mut usize,
 ) -> Status {
-    with_instance(c, "fmi2SerializedFMUstateSize", Call::FmuState, |_| {
-        if state.is_null() || size.is_null() {
-            return null_argument("FMUstate or size");
-        }
-        // SAFETY: a snapshot this library made, and a writable size.
-        unsafe { *size = (*(state as *const Snapshot)).serialized_size() };
-        Ok(Status::Ok)
+    // SAFETY: as the importer promises.
+    with_instance(c, "fmi2SerializedFMUstateSize", Call::FmuState, |_| unsafe {
+        fmi_core::serialized_fmu_state_size(state, size)
     })
 }
 
@@ -446,18 +340,9 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     bytes: *mut c_char,
     size: usize,
 ) -> Status {
-    with_instance(c, "fmi2SerializeFMUstate", Call::FmuState, |_| {
-        if state.is_null() {
-            return null_argument("FMUstate");
-        }
-        // SAFETY: size writable bytes, and a snapshot this library made.
-        let Some(out) = (unsafe { slice_mut(bytes as *mut u8, size) }) else {
-            return null_argument("serializedState");
-        };
-        unsafe { &*(state as *const Snapshot) }
-            .serialize(out)
-            .map(|()| Status::Ok)
-            .map_err(Instance::fail)
+    // SAFETY: as the importer promises.
+    with_instance(c, "fmi2SerializeFMUstate", Call::FmuState, |_| unsafe {
+        fmi_core::serialize_fmu_state(state, bytes as *mut u8, size)
     })
 }
 
@@ -470,25 +355,9 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     state: *mut FmuState,
 ) -> Status {
-    with_instance(c, "fmi2DeSerializeFMUstate", Call::FmuState, |inst| {
-        // SAFETY: size readable bytes.
-        let Some(input) = (unsafe { slice(bytes as *const u8, size) }) else {
-            return null_argument("serializedState");
-        };
-        if state.is_null() {
-            return null_argument("FMUstate");
-        }
-        let mut snapshot = inst.blank_snapshot();
-        snapshot.deserialize(input).map_err(Instance::fail)?;
-        // SAFETY: a writable FMUstate slot; a non-null one holds a snapshot we made.
-        unsafe {
-            if (*state).is_null() {
-                *state = Box::into_raw(Box::new(snapshot)) as FmuState;
-            } else {
-                *(*state as *mut Snapshot) = snapshot;
-            }
-        }
-        Ok(Status::Ok)
+    // SAFETY: as the importer promises.
+    with_instance(c, "fmi2DeSerializeFMUstate", Call::FmuState, |inst| unsafe {
+        fmi_core::deserialize_fmu_state(inst, bytes as *const u8, size, state)
     })
 }
 

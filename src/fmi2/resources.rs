@@ -1,7 +1,5 @@
-//! Loading the unit an FMU is from its `resources/` folder.
+//! The resources folder as FMI 2.0 names it.
 
-use crate::contract::{SETTINGS_FILE, URDF_FILE, UnitKind};
-use crate::fmus::{LoadedUnit, Unit, load};
 use std::path::PathBuf;
 
 /// The folder named by `fmuResourceLocation`, a percent-encoded `file:` URI
@@ -13,16 +11,4 @@ pub fn resource_dir(uri: &str) -> Result<PathBuf, String> {
     }
     url.to_file_path()
         .map_err(|()| format!("fmuResourceLocation '{uri}' does not name a local folder"))
-}
-
-/// Reads export.json and robot.urdf and builds the unit, checking that they belong
-/// to the modelDescription.xml whose GUID the importer passes.
-pub fn load_unit(uri: &str, guid: &str) -> Result<(Box<dyn Unit>, UnitKind), String> {
-    let dir = resource_dir(uri)?;
-    let read = |name: &str| {
-        let path = dir.join(name);
-        std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))
-    };
-    let LoadedUnit { unit, settings, .. } = load(&read(SETTINGS_FILE)?, &read(URDF_FILE)?, guid)?;
-    Ok((unit, settings.unit))
 }

@@ -12,30 +12,8 @@ pub type FmiString = *const c_char;
 pub const TRUE: Boolean = 1;
 pub const FALSE: Boolean = 0;
 
-/// fmi2Status, ordered by severity so that statuses merge with `max`.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Status {
-    Ok = 0,
-    Warning = 1,
-    Discard = 2,
-    Error = 3,
-    Fatal = 4,
-    Pending = 5,
-}
-
-impl Status {
-    pub fn name(self) -> &'static str {
-        match self {
-            Status::Ok => "fmi2OK",
-            Status::Warning => "fmi2Warning",
-            Status::Discard => "fmi2Discard",
-            Status::Error => "fmi2Error",
-            Status::Fatal => "fmi2Fatal",
-            Status::Pending => "fmi2Pending",
-        }
-    }
-}
+/// fmi2Status: FMI 2.0's fmi2Pending is never returned (steps are synchronous).
+pub use crate::fmi_core::Status;
 
 pub type Logger =
     Option<unsafe extern "C" fn(ComponentEnvironment, FmiString, c_int, FmiString, FmiString, ...)>;

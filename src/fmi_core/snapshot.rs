@@ -1,4 +1,4 @@
-//! FMU states (fmi2GetFMUstate) and their byte serialization. Every value is stored
+//! FMU states (fmi2GetFMUstate, fmi3GetFMUState) and their byte serialization. Every value is stored
 //! bit for bit, so a round trip reproduces the simulation exactly. A state names the
 //! FMU it belongs to (unit kind and GUID), and its serialized form carries a
 //! versioned header and a checksum, so that a state of another FMU, of another

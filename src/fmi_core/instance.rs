@@ -1,22 +1,25 @@
 //! One FMU instance: the unit, its values, the state machine and every FMI call as
-//! a safe method. The C functions in `mod.rs` only convert pointers and delegate.
+//! a safe method, the same for FMI 2.0 and 3.0. The C functions of `fmi2` and `fmi3`
+//! only convert pointers and delegate.
 
-use super::logger::Logger;
+use super::Status;
+use super::logger::{Importer, Logger};
 use super::resources::load_unit;
 use super::snapshot::{Owner, Snapshot};
 use super::state_machine::{Call, State};
-use super::types::{CallbackFunctions, Status};
 use crate::contract::{Access, Causality, LOG_CATEGORIES, Settable, ValueType, Values, Variable};
 use crate::fmus::Unit;
-use std::ffi::CString;
 use std::fmt;
+use std::ops::Range;
+use std::path::Path;
+use std::rc::Rc;
 
 /// Communication points closer than this (relative to max(1, |t|)) are the same:
 /// masters accumulate steps such as 0.009999999999999998.
 const TIME_TOLERANCE: f64 = 1e-9;
 
-pub struct Instance {
-    pub logger: Logger,
+pub struct Instance<I> {
+    pub logger: Logger<I>,
     pub state: State,
     unit: Box<dyn Unit>,
     values: Values,
@@ -33,6 +36,8 @@ pub struct Instance {
     accesses: [Vec<Access>; 3],
     /// What FMU states must belong to.
     owner: Owner,
+    /// Per declared signal (FMI 3.0 variable), its value type and store indices.
+    arrays: Rc<[(ValueType, Range<usize>)]>,
 }
 
 /// The outcome of a call that failed: its status and what to tell the importer.
@@ -48,36 +53,37 @@ fn error(message: impl Into<String>) -> Failure {
     }
 }
 
+impl Failure {
+    /// A failure with status Error.
+    pub fn error(message: impl Into<String>) -> Failure {
+        error(message)
+    }
+}
+
 pub type CallResult = Result<Status, Failure>;
 
-/// Warnings logged by the unit make the call return fmi2Warning.
-struct CallLog<'a> {
-    logger: &'a Logger,
+/// Warnings logged by the unit make the call return a warning.
+struct CallLog<'a, I> {
+    logger: &'a Logger<I>,
     warned: &'a mut bool,
 }
 
-impl crate::fmus::Log for CallLog<'_> {
+impl<I: Importer> crate::fmus::Log for CallLog<'_, I> {
     fn warning(&mut self, message: fmt::Arguments) {
         *self.warned = true;
         self.logger.log(Status::Warning, 1, message);
     }
 }
 
-impl Instance {
+impl<I: Importer> Instance<I> {
+    /// The unit of the resources in `resource_dir`, which must belong to the FMU with
+    /// GUID (instantiation token) `guid`.
     pub fn instantiate(
-        name: &str,
         guid: &str,
-        resource_location: &str,
-        callbacks: CallbackFunctions,
-        logging_on: bool,
-    ) -> Result<Box<Instance>, (Logger, String)> {
-        let logger = Logger {
-            instance_name: CString::new(name.replace('\0', " ")).expect("NULs replaced"),
-            callbacks,
-            logging_on,
-            enabled: [true; 4],
-        };
-        let (unit, kind) = match load_unit(resource_location, guid) {
+        resource_dir: &Path,
+        logger: Logger<I>,
+    ) -> Result<Box<Self>, (Logger<I>, String)> {
+        let (unit, kind) = match load_unit(resource_dir, guid) {
             Ok(loaded) => loaded,
             Err(message) => return Err((logger, message)),
         };
@@ -91,7 +97,10 @@ impl Instance {
             .collect();
         let accesses =
             [ValueType::Real, ValueType::Integer, ValueType::Boolean].map(|t| unit.table().accesses(t));
+        let table = unit.table();
+        let arrays = table.groups.iter().map(|g| table.group_values(g)).collect();
         Ok(Box::new(Instance {
+            arrays,
             accesses,
             owner: Owner {
                 kind,
@@ -111,7 +120,7 @@ impl Instance {
     }
 
     /// Runs one FMI call: checks the state, logs a failure through the logger. Errors
-    /// are sticky (FMI 2.0.4, section 2.1.3): after fmi2Error the instance is in the
+    /// are sticky (FMI 2.0.4, section 2.1.3; FMI 3.0, section 3.2.1): after an error the instance is in the
     /// Error state, where only the get functions, the FMU-state functions, Reset,
     /// SetDebugLogging and FreeInstance are allowed; SetFMUstate of a state saved
     /// before, or Reset, lets it go on. A refused call changes no value.
@@ -124,9 +133,13 @@ impl Instance {
                     "{function}: illegal call sequence: not allowed in state {:?}{}",
                     self.state,
                     if self.state == State::Error {
-                        " (after an error: fmi2Reset, or fmi2SetFMUstate of a state saved before it)"
+                        format!(
+                            " (after an error: {}, or {} of a state saved before it)",
+                            I::RESET,
+                            I::SET_FMU_STATE
+                        )
                     } else {
-                        ""
+                        String::new()
                     }
                 ),
             );
@@ -293,28 +306,31 @@ impl Instance {
             .expect("every access is a variable's")
     }
 
+    /// Reads the values `vrs` (FMI 2.0 value references: store indices) into `out`.
     pub fn get<T>(
         &mut self,
         value_type: ValueType,
-        vrs: &[u32],
+        vrs: impl Iterator<Item = u32> + Clone,
         out: &mut [T],
         read: fn(&Values, usize) -> T,
     ) -> CallResult {
         if self.state != State::Error {
             self.refresh_outputs()?;
         }
-        for &vr in vrs {
+        for vr in vrs.clone() {
             let access = self.access(value_type, vr)?;
             // After an error the values may be what the failed computation left.
             if value_type == ValueType::Real && !access.accepts(self.values.reals[vr as usize]) {
                 return Err(error(format!(
-                    "'{}' = {} is not a number this FMU can report (it holds what a failed call left; fmi2Reset or fmi2SetFMUstate)",
+                    "'{}' = {} is not a number this FMU can report (it holds what a failed call left; {} or {})",
                     self.variable(value_type, vr).name,
-                    self.values.reals[vr as usize]
+                    self.values.reals[vr as usize],
+                    I::RESET,
+                    I::SET_FMU_STATE
                 )));
             }
         }
-        for (o, &vr) in out.iter_mut().zip(vrs) {
+        for (o, vr) in out.iter_mut().zip(vrs) {
             *o = read(&self.values, vr as usize);
         }
         Ok(Status::Ok)
@@ -325,14 +341,14 @@ impl Instance {
     pub fn set<T: Copy + fmt::Debug>(
         &mut self,
         value_type: ValueType,
-        vrs: &[u32],
+        vrs: impl Iterator<Item = u32> + Clone,
         new: &[T],
         write: fn(&mut Values, usize, T) -> bool,
         acceptable: fn(&Access, T) -> bool,
     ) -> CallResult {
         let stepping = self.state == State::StepComplete;
         let mut parameter_set = false;
-        for (&vr, &value) in vrs.iter().zip(new) {
+        for (vr, &value) in vrs.clone().zip(new) {
             let access = self.access(value_type, vr)?;
             let settable = match access.settable {
                 Settable::Always => true,
@@ -364,7 +380,7 @@ impl Instance {
         // A tunable parameter changed during the simulation must leave the unit valid.
         let saved = (parameter_set && stepping).then(|| self.values.clone());
         let mut changed = false;
-        for (&vr, &value) in vrs.iter().zip(new) {
+        for (vr, &value) in vrs.zip(new) {
             changed |= write(&mut self.values, vr as usize, value);
         }
         if let Some(saved) = saved
@@ -406,6 +422,12 @@ impl Instance {
         self.check_outputs()?;
         self.time = t + h;
         Ok(Status::Ok)
+    }
+
+    /// The value type and store indices of every FMI 3.0 variable but `time`, by
+    /// value reference - 1 (see [`crate::contract::Group::reference`]).
+    pub fn arrays(&self) -> Rc<[(ValueType, Range<usize>)]> {
+        Rc::clone(&self.arrays)
     }
 
     pub fn time(&self) -> f64 {
@@ -485,10 +507,6 @@ impl Instance {
         Err(error(format!(
             "{what} is not supported by this FMU (see its capability flags)"
         )))
-    }
-
-    pub fn fail(message: impl Into<String>) -> Failure {
-        error(message)
     }
 }
 
