@@ -11,6 +11,7 @@ pub mod defaults;
 pub mod design;
 pub mod dynamics;
 pub mod fmi2;
+pub mod fmi3;
 pub mod fmi_core;
 pub mod fmus;
 pub mod kinematics;

@@ -5,13 +5,18 @@
 
 mod common;
 
-use common::fmu::Unpacked;
+use common::fmu::{Unpacked, hot_path};
 use common::repo_path;
 use robofmu::Robot;
-use robofmu::contract::{Description, SETTINGS_FILE, URDF_FILE, UnitKind};
+use robofmu::contract::{
+    Causality, Description, Group, SETTINGS_FILE, URDF_FILE, UnitKind, ValueType, VariableTable,
+};
+use robofmu::fmi2::types::Status;
 use robofmu::kinematics::TaskSpace;
 use robofmu::xml_tree::Element;
+use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
 /// An FMU folder of `unit` with its FMI 3.0 description beside an FMI 2.0 one.
 struct Fmi3Folder {
@@ -20,10 +25,21 @@ struct Fmi3Folder {
     description: Description,
 }
 
+/// `unit` of the planar two-link arm.
 fn export(unit: UnitKind, tag: &str) -> Fmi3Folder {
     let text = std::fs::read_to_string(repo_path("robots/cicese_2dof.urdf")).unwrap();
     let robot = Robot::from_urdf_str(&text, None).unwrap();
-    let fmu2 = Unpacked::export(&robot, &text, unit, TaskSpace::Planar([0, 2]), tag);
+    with_fmi3(Unpacked::export(
+        &robot,
+        &text,
+        unit,
+        TaskSpace::Planar([0, 2]),
+        tag,
+    ))
+}
+
+/// The FMI 2.0 FMU `fmu2` beside the same unit's FMI 3.0 folder.
+fn with_fmi3(fmu2: Unpacked) -> Fmi3Folder {
     let resources = fmu2.dir.join("resources");
     let read = |name: &str| std::fs::read_to_string(resources.join(name)).unwrap();
     let loaded = robofmu::fmus::load(&read(SETTINGS_FILE), &read(URDF_FILE), &fmu2.guid).unwrap();
@@ -147,6 +163,255 @@ fn fmpy_validates_every_unit_packed_as_fmi3() {
             "{unit}: {}{}",
             String::from_utf8_lossy(&output.stdout),
             String::from_utf8_lossy(&output.stderr)
+        );
+    }
+}
+
+/// The fmi3 functions of the built shared library, loaded as an importer loads them.
+struct Fmi3 {
+    _library: libloading::Library,
+    instantiate: unsafe extern "C" fn(
+        FmiString,
+        FmiString,
+        FmiString,
+        bool,
+        bool,
+        bool,
+        bool,
+        *const u32,
+        usize,
+        *mut c_void,
+        Option<unsafe extern "C" fn(*mut c_void, c_int, FmiString, FmiString)>,
+        *const c_void,
+    ) -> *mut c_void,
+    free: unsafe extern "C" fn(*mut c_void),
+    enter_initialization: unsafe extern "C" fn(*mut c_void, bool, f64, f64, bool, f64) -> c_int,
+    exit_initialization: unsafe extern "C" fn(*mut c_void) -> c_int,
+    get_float64: unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut f64, usize) -> c_int,
+    set_float64: unsafe extern "C" fn(*mut c_void, *const u32, usize, *const f64, usize) -> c_int,
+    get_boolean: unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut bool, usize) -> c_int,
+    get_int32: unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut i32, usize) -> c_int,
+    do_step:
+        unsafe extern "C" fn(*mut c_void, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> c_int,
+    get_state: unsafe extern "C" fn(*mut c_void, *mut *mut c_void) -> c_int,
+    set_state: unsafe extern "C" fn(*mut c_void, *mut c_void) -> c_int,
+    free_state: unsafe extern "C" fn(*mut c_void, *mut *mut c_void) -> c_int,
+    reset: unsafe extern "C" fn(*mut c_void) -> c_int,
+}
+
+type FmiString = *const c_char;
+
+/// Log lines of the fmi3 instances: (instance environment tag, status, message).
+static LOG3: Mutex<Vec<(usize, c_int, String)>> = Mutex::new(Vec::new());
+
+unsafe extern "C" fn record(env: *mut c_void, status: c_int, _category: FmiString, message: FmiString) {
+    // SAFETY: the FMU passes a valid C string.
+    let message = unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned();
+    LOG3.lock().unwrap().push((env as usize, status, message));
+}
+
+fn log3(tag: usize) -> Vec<String> {
+    LOG3.lock()
+        .unwrap()
+        .iter()
+        .filter(|(t, ..)| *t == tag)
+        .map(|(_, s, m)| format!("[{s}] {m}"))
+        .collect()
+}
+
+impl Fmi3 {
+    fn load() -> Fmi3 {
+        // SAFETY: robofmu's own library, whose initializers are plain Rust.
+        let library = unsafe { libloading::Library::new(repo_path("target/release/librobofmu.so")) }.unwrap();
+        // SAFETY: each symbol has the signature of fmi3FunctionTypes.h.
+        unsafe {
+            macro_rules! sym {
+                ($name:literal) => {
+                    *library.get($name).unwrap()
+                };
+            }
+            Fmi3 {
+                instantiate: sym!(b"fmi3InstantiateCoSimulation"),
+                free: sym!(b"fmi3FreeInstance"),
+                enter_initialization: sym!(b"fmi3EnterInitializationMode"),
+                exit_initialization: sym!(b"fmi3ExitInitializationMode"),
+                get_float64: sym!(b"fmi3GetFloat64"),
+                set_float64: sym!(b"fmi3SetFloat64"),
+                get_boolean: sym!(b"fmi3GetBoolean"),
+                get_int32: sym!(b"fmi3GetInt32"),
+                do_step: sym!(b"fmi3DoStep"),
+                get_state: sym!(b"fmi3GetFMUState"),
+                set_state: sym!(b"fmi3SetFMUState"),
+                free_state: sym!(b"fmi3FreeFMUState"),
+                reset: sym!(b"fmi3Reset"),
+                _library: library,
+            }
+        }
+    }
+}
+
+/// One fmi3 instance; `tag` is its instance environment, which tells its log lines apart.
+struct Slave3<'a> {
+    api: &'a Fmi3,
+    c: *mut c_void,
+    tag: usize,
+}
+
+impl<'a> Slave3<'a> {
+    fn instantiate(api: &'a Fmi3, fmu: &Fmi3Folder, tag: usize) -> Slave3<'a> {
+        let name = CString::new(format!("fmi3-{tag}")).unwrap();
+        let token = CString::new(fmu.fmu2.guid.clone()).unwrap();
+        let path = CString::new(format!("{}/", fmu.dir.join("resources").display())).unwrap();
+        // SAFETY: valid C strings and callback.
+        let c = unsafe {
+            (api.instantiate)(
+                name.as_ptr(),
+                token.as_ptr(),
+                path.as_ptr(),
+                false,
+                true,
+                false,
+                true,
+                std::ptr::null(),
+                0,
+                tag as *mut c_void,
+                Some(record),
+                std::ptr::null(),
+            )
+        };
+        assert!(!c.is_null(), "instantiate: {:?}", log3(tag));
+        Slave3 { api, c, tag }
+    }
+
+    fn initialize(&self) {
+        // SAFETY: a live instance.
+        unsafe {
+            assert_eq!(
+                (self.api.enter_initialization)(self.c, false, 0.0, 0.0, false, 0.0),
+                0
+            );
+            let status = (self.api.exit_initialization)(self.c);
+            assert!(status <= 1, "{status}: {:?}", log3(self.tag));
+        }
+    }
+
+    fn get(&self, vrs: &[u32], n: usize) -> Result<Vec<f64>, c_int> {
+        let mut out = vec![0.0; n];
+        // SAFETY: n values.
+        let status = unsafe { (self.api.get_float64)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), n) };
+        if status == 0 { Ok(out) } else { Err(status) }
+    }
+
+    fn set(&self, vrs: &[u32], values: &[f64]) -> c_int {
+        // SAFETY: the values given.
+        unsafe { (self.api.set_float64)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) }
+    }
+
+    /// Steps from `t` by `h`: the status, terminateSimulation and lastSuccessfulTime.
+    fn step(&self, t: f64, h: f64) -> (c_int, bool, f64) {
+        let (mut event, mut terminate, mut early, mut last) = (true, true, true, f64::NAN);
+        // SAFETY: writable results.
+        let status = unsafe {
+            (self.api.do_step)(
+                self.c,
+                t,
+                h,
+                false,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut last,
+            )
+        };
+        assert!(!event && !early, "eventHandlingNeeded and earlyReturn are false");
+        (status, terminate, last)
+    }
+}
+
+impl Drop for Slave3<'_> {
+    fn drop(&mut self) {
+        // SAFETY: the instance this slave owns.
+        unsafe { (self.api.free)(self.c) };
+    }
+}
+
+/// The FMI 3.0 value references and sizes of `table`'s groups of causality `causality`
+/// and value type `value_type`, with their FMI 2.0 element references.
+fn groups(table: &VariableTable, causality: Causality, value_type: ValueType) -> Vec<(u32, Vec<u32>)> {
+    table
+        .groups
+        .iter()
+        .enumerate()
+        .filter_map(|(k, g)| {
+            let (t, elements) = table.group_values(g);
+            (t == value_type && table.variables[g.variables.start].causality == causality)
+                .then(|| (Group::reference(k), elements.map(|e| e as u32).collect()))
+        })
+        .collect()
+}
+
+#[test]
+fn every_unit_steps_through_fmi3_as_through_fmi2() {
+    let api = Fmi3::load();
+    let q = [0.1, 0.6, -2.0, 0.3, 0.5, -0.2];
+    for (k, unit) in UnitKind::ALL.into_iter().enumerate() {
+        let fmu = with_fmi3(Unpacked::export_default_robot(unit, "cmp3"));
+        let slave2 = fmu.fmu2.instantiate(&format!("cmp3-{unit}"));
+        slave2.initialize(0.0);
+        let slave3 = Slave3::instantiate(&api, &fmu, 100 + k);
+        slave3.initialize();
+        let table = &fmu.description.table;
+        let (inputs2, values2, _) = hot_path(&fmu.fmu2, unit, 6, 6, &q);
+        assert_eq!(slave2.set(&inputs2, &values2), Status::Ok);
+        // The same inputs as whole arrays, all in one call.
+        let inputs = groups(table, Causality::Input, ValueType::Real);
+        let (vrs3, elements2): (Vec<u32>, Vec<Vec<u32>>) = inputs.into_iter().unzip();
+        let values3 = slave2.get_vec(&elements2.concat());
+        assert_eq!(slave3.set(&vrs3, &values3), 0, "{unit}: {:?}", log3(slave3.tag));
+        let outputs = groups(table, Causality::Output, ValueType::Real);
+        let (out3, out2): (Vec<u32>, Vec<Vec<u32>>) = outputs.into_iter().unzip();
+        let out2 = out2.concat();
+        let booleans = groups(table, Causality::Output, ValueType::Boolean);
+        let mut worst: f64 = 0.0;
+        let h = 1e-3;
+        for step in 0..200 {
+            let t = step as f64 * h;
+            assert_eq!(slave2.step(t, h), Status::Ok, "{unit}");
+            let (status, terminate, last) = slave3.step(t, h);
+            assert_eq!((status, terminate), (0, false), "{unit}: {:?}", log3(slave3.tag));
+            assert_eq!(last, t + h);
+            let a = slave2.get_vec(&out2);
+            let b = slave3.get(&out3, out2.len()).unwrap();
+            for (x, y) in a.iter().zip(&b) {
+                worst = worst.max((x - y).abs());
+            }
+            for (vr3, elements) in &booleans {
+                let mut b2 = vec![0; elements.len()];
+                // SAFETY: one value per reference.
+                let s2 = unsafe {
+                    robofmu::fmi2::fmi2GetBoolean(
+                        slave2.c,
+                        elements.as_ptr(),
+                        elements.len(),
+                        b2.as_mut_ptr(),
+                    )
+                };
+                let mut b3 = vec![false; elements.len()];
+                // SAFETY: the array's elements.
+                let s3 = unsafe { (api.get_boolean)(slave3.c, vr3, 1, b3.as_mut_ptr(), b3.len()) };
+                assert_eq!((s2, s3), (Status::Ok, 0));
+                assert_eq!(b2.iter().map(|&x| x != 0).collect::<Vec<_>>(), b3, "{unit}");
+            }
+        }
+        // time is value reference 0.
+        assert_eq!(slave3.get(&[0], 1).unwrap(), vec![200.0 * h]);
+        assert!(
+            worst <= 1e-12,
+            "{unit}: FMI 3.0 and 2.0 outputs differ by {worst:e}"
+        );
+        println!(
+            "{unit}: {} outputs over 200 steps, largest difference {worst:e}",
+            out2.len()
         );
     }
 }

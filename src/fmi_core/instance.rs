@@ -7,7 +7,9 @@ use super::logger::{Importer, Logger};
 use super::resources::load_unit;
 use super::snapshot::{Owner, Snapshot};
 use super::state_machine::{Call, State};
-use crate::contract::{Access, Causality, LOG_CATEGORIES, Settable, ValueType, Values, Variable};
+use crate::contract::{
+    Access, Causality, LOG_CATEGORIES, Settable, ValueType, Values, Variable, VariableTable,
+};
 use crate::fmus::Unit;
 use std::fmt;
 use std::ops::Range;
@@ -428,6 +430,10 @@ impl<I: Importer> Instance<I> {
     /// value reference - 1 (see [`crate::contract::Group::reference`]).
     pub fn arrays(&self) -> Rc<[(ValueType, Range<usize>)]> {
         Rc::clone(&self.arrays)
+    }
+
+    pub fn table(&self) -> &VariableTable {
+        self.unit.table()
     }
 
     pub fn time(&self) -> f64 {

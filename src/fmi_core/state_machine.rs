@@ -1,5 +1,5 @@
-//! The FMI 2.0 Co-Simulation states and, per function, the states it may be called
-//! in (FMI 2.0.4, section 4.2.4). A call outside them is an illegal call sequence.
+//! The Co-Simulation states and, per function, the states it may be called in (FMI
+//! 2.0.4, section 4.2.4; FMI 3.0's Step Mode is StepComplete, section 4.2.1). A call outside them is an illegal call sequence.
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum State {
@@ -53,6 +53,9 @@ pub enum Call {
     InputDerivatives,
     OutputDerivatives,
     DirectionalDerivative,
+    /// A function of what the FMU does not offer (FMI 3.0's Event Mode, clocks, Model
+    /// Exchange): refused as unsupported in every working state.
+    Unsupported,
 }
 
 impl Call {
@@ -68,6 +71,7 @@ impl Call {
             Call::Set | Call::InputDerivatives => INSTANTIATED | INITIALIZATION | STEP_COMPLETE,
             Call::Status => STEP_COMPLETE | TERMINATED,
             Call::OutputDerivatives => STEP_COMPLETE | TERMINATED | ERROR,
+            Call::Unsupported => INSTANTIATED | INITIALIZATION | STEP_COMPLETE | TERMINATED,
         }
     }
 }
