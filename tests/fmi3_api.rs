@@ -415,3 +415,161 @@ fn every_unit_steps_through_fmi3_as_through_fmi2() {
         );
     }
 }
+
+/// The FMI 3.0 value reference of the variable `name`.
+fn reference(table: &VariableTable, name: &str) -> u32 {
+    let k = table.groups.iter().position(|g| g.name == name).unwrap();
+    Group::reference(k)
+}
+
+#[test]
+fn bad_fmi3_calls_are_errors_that_say_why_and_stick_until_reset() {
+    let api = Fmi3::load();
+    let fmu = export(UnitKind::Manipulator, "bad3");
+    let table = &fmu.description.table;
+    let (tau, q, q0) = (
+        reference(table, "tau"),
+        reference(table, "q"),
+        reference(table, "q0"),
+    );
+    let slave = Slave3::instantiate(&api, &fmu, 200);
+    let logged = |text: &str| {
+        let log = log3(slave.tag);
+        assert!(log.iter().any(|m| m.contains(text)), "no {text:?} in {log:?}");
+    };
+    let reset = || {
+        // SAFETY: a live instance.
+        assert_eq!(unsafe { (api.reset)(slave.c) }, 0);
+        slave.initialize();
+    };
+    // Stepping before initialization: an illegal call, and the step asks to stop.
+    assert_eq!(slave.step(0.0, 1e-3), (3, true, 0.0));
+    logged("fmi3DoStep: illegal call sequence");
+    // In the Error state the getters still answer; stepping does not.
+    assert!(slave.get(&[q], 2).is_ok());
+    assert_eq!(slave.step(0.0, 1e-3).0, 3);
+    logged("after an error: fmi3Reset, or fmi3SetFMUState");
+    reset();
+    let bad: [(&str, &dyn Fn() -> c_int); 7] = [
+        ("'tau[1]' cannot be set to NaN", &|| {
+            slave.set(&[tau], &[f64::NAN, 0.0])
+        }),
+        ("unknown value reference 999", &|| slave.set(&[999], &[0.0])),
+        (
+            "nValues is 3, but the value references given hold 2 values",
+            &|| slave.set(&[tau], &[0.0; 3]),
+        ),
+        ("cannot set 'time'", &|| slave.set(&[0], &[1.0])),
+        ("cannot set 'q[1]'", &|| slave.set(&[q], &[0.0, 0.0])),
+        ("a fixed parameter cannot change after initialization", &|| {
+            slave.set(&[q0], &[0.0, 0.0])
+        }),
+        ("communicationStepSize 0 must be a finite number > 0", &|| {
+            let (status, terminate, last) = slave.step(0.0, 0.0);
+            assert!(terminate && last == 0.0);
+            status
+        }),
+    ];
+    for (message, call) in bad {
+        assert_eq!(call(), 3, "{message}");
+        logged(message);
+        // Sticky: nothing but reset, the FMU-state functions and the getters goes on.
+        assert_eq!(slave.step(0.0, 1e-3).0, 3, "{message}");
+        reset();
+    }
+    // A Boolean output read as Float64 names its type.
+    let outside = reference(table, "outside_limits");
+    assert_eq!(slave.get(&[outside], 2), Err(3));
+    logged("is 'outside_limits', a Boolean variable, not Float64");
+    reset();
+}
+
+#[test]
+fn fmi3_states_restore_the_simulation_bit_for_bit() {
+    let api = Fmi3::load();
+    let fmu = export(UnitKind::Manipulator, "state3");
+    let table = &fmu.description.table;
+    let (tau, q, qd) = (
+        reference(table, "tau"),
+        reference(table, "q"),
+        reference(table, "qd"),
+    );
+    let slave = Slave3::instantiate(&api, &fmu, 300);
+    slave.initialize();
+    assert_eq!(slave.set(&[tau], &[0.5, -0.25]), 0);
+    for k in 0..50 {
+        assert_eq!(slave.step(k as f64 * 1e-3, 1e-3).0, 0);
+    }
+    let mut state = std::ptr::null_mut();
+    // SAFETY: a fresh state slot.
+    assert_eq!(unsafe { (api.get_state)(slave.c, &mut state) }, 0);
+    let run = |from: usize| {
+        for k in from..from + 50 {
+            assert_eq!(slave.step(k as f64 * 1e-3, 1e-3).0, 0);
+        }
+        slave.get(&[q, qd, 0], 5).unwrap()
+    };
+    let first = run(50);
+    // SAFETY: the state taken above.
+    assert_eq!(unsafe { (api.set_state)(slave.c, state) }, 0);
+    assert_eq!(slave.get(&[0], 1).unwrap(), vec![50e-3]);
+    let again = run(50);
+    assert_eq!(
+        first.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+        again.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    );
+    // SAFETY: the state taken above, freed once.
+    assert_eq!(unsafe { (api.free_state)(slave.c, &mut state) }, 0);
+    assert!(state.is_null());
+}
+
+#[test]
+fn the_trajectory_reports_its_shape_as_int32_and_instantiation_refuses_event_mode() {
+    let api = Fmi3::load();
+    let fmu = export(UnitKind::Trajectory, "int3");
+    let table = &fmu.description.table;
+    let shape = reference(table, "shape");
+    let slave = Slave3::instantiate(&api, &fmu, 400);
+    slave.initialize();
+    let mut value = [-1];
+    // SAFETY: one value.
+    assert_eq!(
+        unsafe { (api.get_int32)(slave.c, &shape, 1, value.as_mut_ptr(), 1) },
+        0
+    );
+    let start = table.variables[table
+        .groups
+        .iter()
+        .find(|g| g.name == "shape")
+        .unwrap()
+        .variables
+        .start]
+        .start;
+    assert_eq!(start, robofmu::contract::Start::Integer(value[0]));
+    let name = CString::new("event-mode").unwrap();
+    let token = CString::new(fmu.fmu2.guid.clone()).unwrap();
+    let path = CString::new(fmu.dir.join("resources").display().to_string()).unwrap();
+    // SAFETY: valid C strings and callback.
+    let c = unsafe {
+        (api.instantiate)(
+            name.as_ptr(),
+            token.as_ptr(),
+            path.as_ptr(),
+            false,
+            false,
+            true,
+            false,
+            std::ptr::null(),
+            0,
+            401 as *mut c_void,
+            Some(record),
+            std::ptr::null(),
+        )
+    };
+    assert!(c.is_null());
+    assert!(
+        log3(401).iter().any(|m| m.contains("eventModeUsed is true")),
+        "{:?}",
+        log3(401)
+    );
+}
