@@ -250,6 +250,31 @@ impl Fmi3 {
     }
 }
 
+/// fmi3InstantiateCoSimulation of `fmu` with early returns allowed, logging on; `tag`
+/// is the instance environment.
+fn instantiate(api: &Fmi3, fmu: &Fmi3Folder, tag: usize, event_mode_used: bool) -> *mut c_void {
+    let name = CString::new(format!("fmi3-{tag}")).unwrap();
+    let token = CString::new(fmu.fmu2.guid.clone()).unwrap();
+    let path = CString::new(format!("{}/", fmu.dir.join("resources").display())).unwrap();
+    // SAFETY: valid C strings and callback.
+    unsafe {
+        (api.instantiate)(
+            name.as_ptr(),
+            token.as_ptr(),
+            path.as_ptr(),
+            false,
+            true,
+            event_mode_used,
+            true,
+            std::ptr::null(),
+            0,
+            tag as *mut c_void,
+            Some(record),
+            std::ptr::null(),
+        )
+    }
+}
+
 /// One fmi3 instance; `tag` is its instance environment, which tells its log lines apart.
 struct Slave3<'a> {
     api: &'a Fmi3,
@@ -259,26 +284,7 @@ struct Slave3<'a> {
 
 impl<'a> Slave3<'a> {
     fn instantiate(api: &'a Fmi3, fmu: &Fmi3Folder, tag: usize) -> Slave3<'a> {
-        let name = CString::new(format!("fmi3-{tag}")).unwrap();
-        let token = CString::new(fmu.fmu2.guid.clone()).unwrap();
-        let path = CString::new(format!("{}/", fmu.dir.join("resources").display())).unwrap();
-        // SAFETY: valid C strings and callback.
-        let c = unsafe {
-            (api.instantiate)(
-                name.as_ptr(),
-                token.as_ptr(),
-                path.as_ptr(),
-                false,
-                true,
-                false,
-                true,
-                std::ptr::null(),
-                0,
-                tag as *mut c_void,
-                Some(record),
-                std::ptr::null(),
-            )
-        };
+        let c = instantiate(api, fmu, tag, false);
         assert!(!c.is_null(), "instantiate: {:?}", log3(tag));
         Slave3 { api, c, tag }
     }
@@ -546,30 +552,66 @@ fn the_trajectory_reports_its_shape_as_int32_and_instantiation_refuses_event_mod
         .start]
         .start;
     assert_eq!(start, robofmu::contract::Start::Integer(value[0]));
-    let name = CString::new("event-mode").unwrap();
-    let token = CString::new(fmu.fmu2.guid.clone()).unwrap();
-    let path = CString::new(fmu.dir.join("resources").display().to_string()).unwrap();
-    // SAFETY: valid C strings and callback.
-    let c = unsafe {
-        (api.instantiate)(
-            name.as_ptr(),
-            token.as_ptr(),
-            path.as_ptr(),
-            false,
-            false,
-            true,
-            false,
-            std::ptr::null(),
-            0,
-            401 as *mut c_void,
-            Some(record),
-            std::ptr::null(),
-        )
-    };
+    let c = instantiate(&api, &fmu, 401, true);
     assert!(c.is_null());
     assert!(
         log3(401).iter().any(|m| m.contains("eventModeUsed is true")),
         "{:?}",
         log3(401)
     );
+}
+
+#[test]
+fn fmpy_simulates_every_unit_as_fmi3_as_robofmu_does_as_fmi2() {
+    let script = "import sys, json, fmpy\n\
+        r = fmpy.simulate_fmu(sys.argv[1], stop_time=0.05, output_interval=1e-3, step_size=1e-3)\n\
+        last = r[-1]\n\
+        print(json.dumps({n: getattr(last[n], 'tolist', lambda: last[n])() for n in r.dtype.names}))";
+    for unit in UnitKind::ALL {
+        let fmu = export(unit, "sim3");
+        let path = fmu.dir.with_file_name(format!("{unit}-fmi3.fmu"));
+        pack(&fmu, &path);
+        let output = std::process::Command::new(repo_path(".venv/bin/python"))
+            .args(["-c", script])
+            .arg(&path)
+            .output()
+            .unwrap();
+        assert!(
+            output.status.success(),
+            "{unit}: {}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        let recorded: serde_json::Map<String, serde_json::Value> =
+            serde_json::from_slice(&output.stdout).unwrap();
+        let slave = fmu.fmu2.instantiate(&format!("sim3-{unit}"));
+        slave.initialize(0.0);
+        for k in 0..50 {
+            assert_eq!(slave.step(k as f64 * 1e-3, 1e-3), Status::Ok);
+        }
+        let table = &fmu.description.table;
+        let mut compared = 0;
+        for (_, elements) in groups(table, Causality::Output, ValueType::Real) {
+            let name = table.find(ValueType::Real, elements[0]).unwrap().name.clone();
+            let name = name.split('[').next().unwrap();
+            let Some(values) = recorded.get(name) else {
+                continue;
+            };
+            let fmpy: Vec<f64> = match values {
+                serde_json::Value::Array(a) => a.iter().map(|x| x.as_f64().unwrap()).collect(),
+                x => vec![x.as_f64().unwrap()],
+            };
+            let ours = slave.get_vec(&elements);
+            let worst = fmpy
+                .iter()
+                .zip(&ours)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            assert!(
+                worst <= 1e-12,
+                "{unit} {name}: FMPy (FMI 3.0) {fmpy:?}, robofmu (FMI 2.0) {ours:?}"
+            );
+            compared += 1;
+        }
+        assert!(compared > 0, "{unit}: FMPy recorded {:?}", recorded.keys());
+    }
 }

@@ -11,25 +11,30 @@ use std::collections::BTreeSet;
 /// The communication step the FMUs suggest (DefaultExperiment stepSize).
 pub const DEFAULT_STEP_SIZE: f64 = 1e-3;
 
+/// The root element of either FMI version: 2.0 names the FMU by `guid` and counts its
+/// event indicators, 3.0 names it by `instantiationToken`; the sections between
+/// CoSimulation and ModelStructure are the same.
 #[derive(Serialize)]
 #[serde(rename = "fmiModelDescription")]
-struct ModelDescription {
+pub(super) struct Document<C, V, S> {
     #[serde(rename = "@fmiVersion")]
     fmi_version: &'static str,
     #[serde(rename = "@modelName")]
     model_name: String,
-    #[serde(rename = "@guid")]
-    guid: String,
+    #[serde(rename = "@guid", skip_serializing_if = "Option::is_none")]
+    pub guid: Option<String>,
+    #[serde(rename = "@instantiationToken", skip_serializing_if = "Option::is_none")]
+    pub instantiation_token: Option<String>,
     #[serde(rename = "@description")]
     description: String,
     #[serde(rename = "@generationTool")]
     generation_tool: String,
     #[serde(rename = "@variableNamingConvention")]
     variable_naming_convention: &'static str,
-    #[serde(rename = "@numberOfEventIndicators")]
-    number_of_event_indicators: u32,
+    #[serde(rename = "@numberOfEventIndicators", skip_serializing_if = "Option::is_none")]
+    pub number_of_event_indicators: Option<u32>,
     #[serde(rename = "CoSimulation")]
-    co_simulation: CoSimulation,
+    co_simulation: C,
     #[serde(rename = "UnitDefinitions")]
     unit_definitions: UnitDefinitions,
     #[serde(rename = "LogCategories")]
@@ -37,9 +42,40 @@ struct ModelDescription {
     #[serde(rename = "DefaultExperiment")]
     default_experiment: DefaultExperiment,
     #[serde(rename = "ModelVariables")]
-    model_variables: ModelVariables,
+    model_variables: V,
     #[serde(rename = "ModelStructure")]
-    model_structure: ModelStructure,
+    model_structure: S,
+}
+
+impl<C, V, S> Document<C, V, S> {
+    /// The description of FMI version `fmi_version` of the unit with `table`, its
+    /// name and identifiers to be set.
+    pub(super) fn new(
+        fmi_version: &'static str,
+        model_identifier: &str,
+        description: &str,
+        table: &VariableTable,
+        co_simulation: C,
+        model_variables: V,
+        model_structure: S,
+    ) -> Self {
+        Document {
+            fmi_version,
+            model_name: model_identifier.into(),
+            guid: None,
+            instantiation_token: None,
+            description: description.into(),
+            generation_tool: format!("robofmu {}", env!("CARGO_PKG_VERSION")),
+            variable_naming_convention: "structured",
+            number_of_event_indicators: None,
+            co_simulation,
+            unit_definitions: UnitDefinitions::of(table),
+            log_categories: LogCategories::declared(),
+            default_experiment: DefaultExperiment::suggested(),
+            model_variables,
+            model_structure,
+        }
+    }
 }
 
 #[derive(Serialize)]
@@ -69,7 +105,7 @@ struct CoSimulation {
 }
 
 #[derive(Serialize)]
-pub(super) struct UnitDefinitions {
+struct UnitDefinitions {
     #[serde(rename = "Unit")]
     units: Vec<Unit>,
 }
@@ -83,7 +119,7 @@ struct Unit {
 }
 
 #[derive(Serialize)]
-pub(super) struct LogCategories {
+struct LogCategories {
     #[serde(rename = "Category")]
     categories: Vec<Category>,
 }
@@ -97,7 +133,7 @@ struct Category {
 }
 
 #[derive(Serialize)]
-pub(super) struct DefaultExperiment {
+struct DefaultExperiment {
     #[serde(rename = "@startTime")]
     start_time: f64,
     #[serde(rename = "@stepSize")]
@@ -184,7 +220,7 @@ struct Unknown {
 
 impl UnitDefinitions {
     /// The units `table`'s variables use, by name.
-    pub(super) fn of(table: &VariableTable) -> UnitDefinitions {
+    fn of(table: &VariableTable) -> UnitDefinitions {
         let used_units: BTreeSet<&str> = table.variables.iter().filter_map(|v| v.unit).collect();
         let units = used_units
             .into_iter()
@@ -198,7 +234,7 @@ impl UnitDefinitions {
 }
 
 impl LogCategories {
-    pub(super) fn declared() -> LogCategories {
+    fn declared() -> LogCategories {
         LogCategories {
             categories: LOG_CATEGORIES
                 .iter()
@@ -209,7 +245,7 @@ impl LogCategories {
 }
 
 impl DefaultExperiment {
-    pub(super) fn suggested() -> DefaultExperiment {
+    fn suggested() -> DefaultExperiment {
         DefaultExperiment {
             start_time: 0.0,
             step_size: DEFAULT_STEP_SIZE,
@@ -302,40 +338,39 @@ pub(super) fn model_description(
             dependencies: None,
         })
         .collect::<Vec<_>>();
-    let mut document = ModelDescription {
-        fmi_version: "2.0",
-        model_name: model_identifier.into(),
-        guid: String::new(),
-        description: description.into(),
-        generation_tool: format!("robofmu {}", env!("CARGO_PKG_VERSION")),
-        variable_naming_convention: "structured",
-        number_of_event_indicators: 0,
-        co_simulation: CoSimulation {
-            model_identifier: model_identifier.into(),
-            needs_execution_tool: false,
-            can_handle_variable_communication_step_size: true,
-            can_interpolate_inputs: false,
-            max_output_derivative_order: 0,
-            can_run_asynchronuously: false,
-            can_be_instantiated_only_once_per_process: false,
-            can_not_use_memory_management_functions: true,
-            can_get_and_set_fmu_state: true,
-            can_serialize_fmu_state: true,
-            provides_directional_derivative: false,
-        },
-        unit_definitions: UnitDefinitions::of(table),
-        log_categories: LogCategories::declared(),
-        default_experiment: DefaultExperiment::suggested(),
-        model_variables: ModelVariables {
-            variables: variables.collect(),
-        },
-        model_structure: ModelStructure {
-            outputs: Unknowns { unknowns: outputs },
-            initial_unknowns: Unknowns {
-                unknowns: initial_unknowns,
-            },
+    let co_simulation = CoSimulation {
+        model_identifier: model_identifier.into(),
+        needs_execution_tool: false,
+        can_handle_variable_communication_step_size: true,
+        can_interpolate_inputs: false,
+        max_output_derivative_order: 0,
+        can_run_asynchronuously: false,
+        can_be_instantiated_only_once_per_process: false,
+        can_not_use_memory_management_functions: true,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        provides_directional_derivative: false,
+    };
+    let model_structure = ModelStructure {
+        outputs: Unknowns { unknowns: outputs },
+        initial_unknowns: Unknowns {
+            unknowns: initial_unknowns,
         },
     };
+    let variables = ModelVariables {
+        variables: variables.collect(),
+    };
+    let mut document = Document::new(
+        "2.0",
+        model_identifier,
+        description,
+        table,
+        co_simulation,
+        variables,
+        model_structure,
+    );
+    document.guid = Some(String::new());
+    document.number_of_event_indicators = Some(0);
     let unhashed = render(&document);
     let mut hasher = Sha256::new();
     hasher.update(unhashed.as_bytes());
@@ -343,7 +378,7 @@ pub(super) fn model_description(
     hasher.update(resources);
     let digest = hasher.finalize();
     let hex: String = digest.iter().take(16).map(|b| format!("{b:02x}")).collect();
-    document.guid = format!(
+    let guid = format!(
         "{{{}-{}-{}-{}-{}}}",
         &hex[0..8],
         &hex[8..12],
@@ -351,7 +386,8 @@ pub(super) fn model_description(
         &hex[16..20],
         &hex[20..32]
     );
-    (render(&document), document.guid)
+    document.guid = Some(guid.clone());
+    (render(&document), guid)
 }
 
 /// The indented XML text of `document`, ending in a newline.

@@ -5,42 +5,13 @@
 //! The instantiation token is the GUID of the unit's 2.0 description, which hashes
 //! the table and every resource, so one `export.json` serves both versions.
 
-use super::model_description::{DefaultExperiment, LogCategories, UnitDefinitions, attributes, render};
+use super::model_description::{Document, attributes, render};
 use super::variables::{Causality, Group, Start, Variable, VariableTable};
 use serde::Serialize;
 use std::collections::BTreeSet;
 
 /// The value reference of the independent variable `time`.
 pub const TIME_REFERENCE: u32 = 0;
-
-#[derive(Serialize)]
-#[serde(rename = "fmiModelDescription")]
-struct ModelDescription {
-    #[serde(rename = "@fmiVersion")]
-    fmi_version: &'static str,
-    #[serde(rename = "@modelName")]
-    model_name: String,
-    #[serde(rename = "@instantiationToken")]
-    instantiation_token: String,
-    #[serde(rename = "@description")]
-    description: String,
-    #[serde(rename = "@generationTool")]
-    generation_tool: String,
-    #[serde(rename = "@variableNamingConvention")]
-    variable_naming_convention: &'static str,
-    #[serde(rename = "CoSimulation")]
-    co_simulation: CoSimulation,
-    #[serde(rename = "UnitDefinitions")]
-    unit_definitions: UnitDefinitions,
-    #[serde(rename = "LogCategories")]
-    log_categories: LogCategories,
-    #[serde(rename = "DefaultExperiment")]
-    default_experiment: DefaultExperiment,
-    #[serde(rename = "ModelVariables")]
-    model_variables: ModelVariables,
-    #[serde(rename = "ModelStructure")]
-    model_structure: ModelStructure,
-}
 
 #[derive(Serialize)]
 struct CoSimulation {
@@ -257,34 +228,31 @@ pub(super) fn model_description_fmi3(
         }));
     }
     outputs.append(&mut initial_unknowns);
-    let document = ModelDescription {
-        fmi_version: "3.0",
-        model_name: model_identifier.into(),
-        instantiation_token: guid.into(),
-        description: description.into(),
-        generation_tool: format!("robofmu {}", env!("CARGO_PKG_VERSION")),
-        variable_naming_convention: "structured",
-        co_simulation: CoSimulation {
-            model_identifier: model_identifier.into(),
-            needs_execution_tool: false,
-            can_be_instantiated_only_once_per_process: false,
-            can_get_and_set_fmu_state: true,
-            can_serialize_fmu_state: true,
-            provides_directional_derivatives: false,
-            provides_adjoint_derivatives: false,
-            provides_per_element_dependencies: false,
-            can_handle_variable_communication_step_size: true,
-            max_output_derivative_order: 0,
-            provides_intermediate_update: false,
-            might_return_early_from_do_step: false,
-            can_return_early_after_intermediate_update: false,
-            has_event_mode: false,
-        },
-        unit_definitions: UnitDefinitions::of(table),
-        log_categories: LogCategories::declared(),
-        default_experiment: DefaultExperiment::suggested(),
-        model_variables: ModelVariables { variables },
-        model_structure: ModelStructure { unknowns: outputs },
+    let co_simulation = CoSimulation {
+        model_identifier: model_identifier.into(),
+        needs_execution_tool: false,
+        can_be_instantiated_only_once_per_process: false,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        provides_directional_derivatives: false,
+        provides_adjoint_derivatives: false,
+        provides_per_element_dependencies: false,
+        can_handle_variable_communication_step_size: true,
+        max_output_derivative_order: 0,
+        provides_intermediate_update: false,
+        might_return_early_from_do_step: false,
+        can_return_early_after_intermediate_update: false,
+        has_event_mode: false,
     };
+    let mut document = Document::new(
+        "3.0",
+        model_identifier,
+        description,
+        table,
+        co_simulation,
+        ModelVariables { variables },
+        ModelStructure { unknowns: outputs },
+    );
+    document.instantiation_token = Some(guid.into());
     render(&document)
 }

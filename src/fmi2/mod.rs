@@ -8,23 +8,13 @@ mod resources;
 pub mod types;
 
 use crate::contract::{Access, ValueType};
-use crate::fmi_core::{self, Call, CallResult, Logger, null_argument, slice, slice_mut, string};
+use crate::fmi_core::{self, Call, Logger, null_argument, slice, slice_mut, string};
 use logger::Fmi2Importer;
 use resources::resource_dir;
 use std::ffi::{c_char, c_int};
 use types::*;
 
-type Instance = fmi_core::Instance<Fmi2Importer>;
-
-/// Runs `body` on the instance behind `c`, catching panics.
-fn with_instance(
-    c: Component,
-    function: &str,
-    call: Call,
-    body: impl FnOnce(&mut Instance) -> CallResult,
-) -> Status {
-    fmi_core::with_instance(c, function, call, body)
-}
+fmi_core::instance_of!(Fmi2Importer);
 
 #[unsafe(no_mangle)]
 pub extern "C" fn fmi2GetTypesPlatform() -> FmiString {
@@ -287,79 +277,16 @@ pub unsafe extern "C" fn fmi2SetString(
     no_strings(c, "fmi2SetString", Call::Set, nvr)
 }
 
-/// # Safety
-/// FMI 2.0 calling conventions.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuState) -> Status {
-    // SAFETY: as the importer promises.
-    with_instance(c, "fmi2GetFMUstate", Call::FmuState, |inst| unsafe {
-        fmi_core::get_fmu_state(inst, state)
-    })
-}
-
-/// # Safety
-/// FMI 2.0 calling conventions.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuState) -> Status {
-    // SAFETY: as the importer promises.
-    with_instance(c, "fmi2SetFMUstate", Call::FmuState, |inst| unsafe {
-        fmi_core::set_fmu_state(inst, state)
-    })
-}
-
-/// # Safety
-/// FMI 2.0 calling conventions.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: Component, state: *mut FmuState) -> Status {
-    // SAFETY: as the importer promises.
-    with_instance(c, "fmi2FreeFMUstate", Call::FmuState, |_| unsafe {
-        fmi_core::free_fmu_state(state)
-    })
-}
-
-/// # Safety
-/// FMI 2.0 calling conventions.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-    c: Component,
-    state: FmuState,
-    size: *mut usize,
-) -> Status {
-    // SAFETY: as the importer promises.
-    with_instance(c, "fmi2SerializedFMUstateSize", Call::FmuState, |_| unsafe {
-        fmi_core::serialized_fmu_state_size(state, size)
-    })
-}
-
-/// # Safety
-/// FMI 2.0 calling conventions.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
-    c: Component,
-    state: FmuState,
-    bytes: *mut c_char,
-    size: usize,
-) -> Status {
-    // SAFETY: as the importer promises.
-    with_instance(c, "fmi2SerializeFMUstate", Call::FmuState, |_| unsafe {
-        fmi_core::serialize_fmu_state(state, bytes as *mut u8, size)
-    })
-}
-
-/// # Safety
-/// FMI 2.0 calling conventions.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-    c: Component,
-    bytes: *const c_char,
-    size: usize,
-    state: *mut FmuState,
-) -> Status {
-    // SAFETY: as the importer promises.
-    with_instance(c, "fmi2DeSerializeFMUstate", Call::FmuState, |inst| unsafe {
-        fmi_core::deserialize_fmu_state(inst, bytes as *const u8, size, state)
-    })
-}
+fmi_core::fmu_state_functions!(
+    Fmi2Importer,
+    c_char,
+    fmi2GetFMUstate,
+    fmi2SetFMUstate,
+    fmi2FreeFMUstate,
+    fmi2SerializedFMUstateSize,
+    fmi2SerializeFMUstate,
+    fmi2DeSerializeFMUstate
+);
 
 #[unsafe(no_mangle)]
 pub extern "C" fn fmi2GetDirectionalDerivative(

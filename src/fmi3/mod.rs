@@ -10,22 +10,12 @@ pub mod types;
 mod values;
 
 use crate::contract::{Access, ValueType};
-use crate::fmi_core::{self, Call, CallResult, Logger, Status, null_argument, slice, slice_mut, string};
+use crate::fmi_core::{self, Call, Logger, Status, null_argument, slice, slice_mut, string};
 use logger::Fmi3Importer;
 use std::path::PathBuf;
 use types::*;
 
-type Instance = fmi_core::Instance<Fmi3Importer>;
-
-/// Runs `body` on the instance behind `c`, catching panics.
-fn with_instance(
-    c: types::Instance,
-    function: &str,
-    call: Call,
-    body: impl FnOnce(&mut Instance) -> CallResult,
-) -> Status {
-    fmi_core::with_instance(c, function, call, body)
-}
+fmi_core::instance_of!(Fmi3Importer);
 
 #[unsafe(no_mangle)]
 pub extern "C" fn fmi3GetVersion() -> FmiString {
@@ -96,6 +86,23 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     result.unwrap_or(std::ptr::null_mut())
 }
 
+/// Refuses an interface other than Co-Simulation.
+fn co_simulation_only(
+    environment: InstanceEnvironment,
+    log_message: LogMessageCallback,
+    function: &str,
+) -> types::Instance {
+    let importer = Fmi3Importer {
+        environment,
+        log_message,
+    };
+    refuse(
+        Logger::new(importer, true),
+        function,
+        "this FMU offers Co-Simulation only",
+    )
+}
+
 /// # Safety
 /// FMI 3.0 calling conventions.
 #[unsafe(no_mangle)]
@@ -108,15 +115,7 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
     instance_environment: InstanceEnvironment,
     log_message: LogMessageCallback,
 ) -> types::Instance {
-    let importer = Fmi3Importer {
-        environment: instance_environment,
-        log_message,
-    };
-    refuse(
-        Logger::new(importer, true),
-        "fmi3InstantiateModelExchange",
-        "this FMU offers Co-Simulation only",
-    )
+    co_simulation_only(instance_environment, log_message, "fmi3InstantiateModelExchange")
 }
 
 /// # Safety
@@ -135,14 +134,10 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
     _lock_preemption: ScheduledExecutionCallback,
     _unlock_preemption: ScheduledExecutionCallback,
 ) -> types::Instance {
-    let importer = Fmi3Importer {
-        environment: instance_environment,
+    co_simulation_only(
+        instance_environment,
         log_message,
-    };
-    refuse(
-        Logger::new(importer, true),
         "fmi3InstantiateScheduledExecution",
-        "this FMU offers Co-Simulation only",
     )
 }
 
@@ -306,172 +301,58 @@ fn none_of_type(c: types::Instance, function: &str, call: Call, nvr: usize, type
 }
 
 macro_rules! no_variables {
-    ($($get:ident, $set:ident, $c_type:ty, $name:literal;)*) => {$(
+    ($($function:ident($($arg:ident: $type:ty),*) $call:ident $name:literal;)*) => {$(
         /// # Safety
         /// FMI 3.0 calling conventions.
         #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $get(
+        pub unsafe extern "C" fn $function(
             c: types::Instance,
-            _vr: *const ValueReference,
+            vr: *const ValueReference,
             nvr: usize,
-            _value: *mut $c_type,
-            _n_values: usize,
+            $($arg: $type),*
         ) -> Status {
-            none_of_type(c, stringify!($get), Call::Get, nvr, $name)
-        }
-
-        /// # Safety
-        /// FMI 3.0 calling conventions.
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $set(
-            c: types::Instance,
-            _vr: *const ValueReference,
-            nvr: usize,
-            _value: *const $c_type,
-            _n_values: usize,
-        ) -> Status {
-            none_of_type(c, stringify!($set), Call::Set, nvr, $name)
+            let _ = vr;
+            $(let _ = $arg;)*
+            none_of_type(c, stringify!($function), Call::$call, nvr, $name)
         }
     )*};
 }
 
 no_variables! {
-    fmi3GetFloat32, fmi3SetFloat32, f32, "Float32";
-    fmi3GetInt8, fmi3SetInt8, i8, "Int8";
-    fmi3GetUInt8, fmi3SetUInt8, u8, "UInt8";
-    fmi3GetInt16, fmi3SetInt16, i16, "Int16";
-    fmi3GetUInt16, fmi3SetUInt16, u16, "UInt16";
-    fmi3GetUInt32, fmi3SetUInt32, u32, "UInt32";
-    fmi3GetInt64, fmi3SetInt64, i64, "Int64";
-    fmi3GetUInt64, fmi3SetUInt64, u64, "UInt64";
-    fmi3GetString, fmi3SetString, FmiString, "String";
+    fmi3GetFloat32(value: *mut f32, n_values: usize) Get "Float32";
+    fmi3SetFloat32(value: *const f32, n_values: usize) Set "Float32";
+    fmi3GetInt8(value: *mut i8, n_values: usize) Get "Int8";
+    fmi3SetInt8(value: *const i8, n_values: usize) Set "Int8";
+    fmi3GetUInt8(value: *mut u8, n_values: usize) Get "UInt8";
+    fmi3SetUInt8(value: *const u8, n_values: usize) Set "UInt8";
+    fmi3GetInt16(value: *mut i16, n_values: usize) Get "Int16";
+    fmi3SetInt16(value: *const i16, n_values: usize) Set "Int16";
+    fmi3GetUInt16(value: *mut u16, n_values: usize) Get "UInt16";
+    fmi3SetUInt16(value: *const u16, n_values: usize) Set "UInt16";
+    fmi3GetUInt32(value: *mut u32, n_values: usize) Get "UInt32";
+    fmi3SetUInt32(value: *const u32, n_values: usize) Set "UInt32";
+    fmi3GetInt64(value: *mut i64, n_values: usize) Get "Int64";
+    fmi3SetInt64(value: *const i64, n_values: usize) Set "Int64";
+    fmi3GetUInt64(value: *mut u64, n_values: usize) Get "UInt64";
+    fmi3SetUInt64(value: *const u64, n_values: usize) Set "UInt64";
+    fmi3GetString(value: *mut FmiString, n_values: usize) Get "String";
+    fmi3SetString(value: *const FmiString, n_values: usize) Set "String";
+    fmi3GetBinary(sizes: *mut usize, value: *mut *const u8, n_values: usize) Get "Binary";
+    fmi3SetBinary(sizes: *const usize, value: *const *const u8, n_values: usize) Set "Binary";
+    fmi3GetClock(value: *mut bool) Get "Clock";
+    fmi3SetClock(value: *const bool) Set "Clock";
 }
 
-/// # Safety
-/// FMI 3.0 calling conventions.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetBinary(
-    c: types::Instance,
-    _vr: *const ValueReference,
-    nvr: usize,
-    _sizes: *mut usize,
-    _value: *mut *const u8,
-    _n_values: usize,
-) -> Status {
-    none_of_type(c, "fmi3GetBinary", Call::Get, nvr, "Binary")
-}
-
-/// # Safety
-/// FMI 3.0 calling conventions.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetBinary(
-    c: types::Instance,
-    _vr: *const ValueReference,
-    nvr: usize,
-    _sizes: *const usize,
-    _value: *const *const u8,
-    _n_values: usize,
-) -> Status {
-    none_of_type(c, "fmi3SetBinary", Call::Set, nvr, "Binary")
-}
-
-/// # Safety
-/// FMI 3.0 calling conventions.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetClock(
-    c: types::Instance,
-    _vr: *const ValueReference,
-    nvr: usize,
-    _value: *mut bool,
-) -> Status {
-    none_of_type(c, "fmi3GetClock", Call::Get, nvr, "Clock")
-}
-
-/// # Safety
-/// FMI 3.0 calling conventions.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetClock(
-    c: types::Instance,
-    _vr: *const ValueReference,
-    nvr: usize,
-    _value: *const bool,
-) -> Status {
-    none_of_type(c, "fmi3SetClock", Call::Set, nvr, "Clock")
-}
-
-/// # Safety
-/// FMI 3.0 calling conventions.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetFMUState(c: types::Instance, state: *mut FmuState) -> Status {
-    // SAFETY: as the importer promises.
-    with_instance(c, "fmi3GetFMUState", Call::FmuState, |inst| unsafe {
-        fmi_core::get_fmu_state(inst, state)
-    })
-}
-
-/// # Safety
-/// FMI 3.0 calling conventions.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetFMUState(c: types::Instance, state: FmuState) -> Status {
-    // SAFETY: as the importer promises.
-    with_instance(c, "fmi3SetFMUState", Call::FmuState, |inst| unsafe {
-        fmi_core::set_fmu_state(inst, state)
-    })
-}
-
-/// # Safety
-/// FMI 3.0 calling conventions.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3FreeFMUState(c: types::Instance, state: *mut FmuState) -> Status {
-    // SAFETY: as the importer promises.
-    with_instance(c, "fmi3FreeFMUState", Call::FmuState, |_| unsafe {
-        fmi_core::free_fmu_state(state)
-    })
-}
-
-/// # Safety
-/// FMI 3.0 calling conventions.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
-    c: types::Instance,
-    state: FmuState,
-    size: *mut usize,
-) -> Status {
-    // SAFETY: as the importer promises.
-    with_instance(c, "fmi3SerializedFMUStateSize", Call::FmuState, |_| unsafe {
-        fmi_core::serialized_fmu_state_size(state, size)
-    })
-}
-
-/// # Safety
-/// FMI 3.0 calling conventions.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SerializeFMUState(
-    c: types::Instance,
-    state: FmuState,
-    bytes: *mut u8,
-    size: usize,
-) -> Status {
-    // SAFETY: as the importer promises.
-    with_instance(c, "fmi3SerializeFMUState", Call::FmuState, |_| unsafe {
-        fmi_core::serialize_fmu_state(state, bytes, size)
-    })
-}
-
-/// # Safety
-/// FMI 3.0 calling conventions.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3DeserializeFMUState(
-    c: types::Instance,
-    bytes: *const u8,
-    size: usize,
-    state: *mut FmuState,
-) -> Status {
-    // SAFETY: as the importer promises.
-    with_instance(c, "fmi3DeserializeFMUState", Call::FmuState, |inst| unsafe {
-        fmi_core::deserialize_fmu_state(inst, bytes, size, state)
-    })
-}
+fmi_core::fmu_state_functions!(
+    Fmi3Importer,
+    u8,
+    fmi3GetFMUState,
+    fmi3SetFMUState,
+    fmi3FreeFMUState,
+    fmi3SerializedFMUStateSize,
+    fmi3SerializeFMUState,
+    fmi3DeserializeFMUState
+);
 
 /// # Safety
 /// FMI 3.0 calling conventions: the four results are writable.

@@ -1,10 +1,11 @@
 //! The FMU-state functions of both FMI versions, over the raw `FMUstate` pointers the
 //! importer holds: each points to a [`Snapshot`] this library allocated.
 
+use super::c_args::{null_argument, slice, slice_mut};
 use super::instance::{CallResult, Failure, Instance};
 use super::logger::Importer;
 use super::snapshot::Snapshot;
-use super::{Status, null_argument, slice, slice_mut};
+use super::status::Status;
 use std::ffi::c_void;
 
 /// # Safety
@@ -103,3 +104,100 @@ pub unsafe fn deserialize_fmu_state<I: Importer>(
     }
     Ok(Status::Ok)
 }
+
+/// The six FMU-state functions of one FMI version, each a delegation to the function
+/// of this module of the same purpose; `$byte` is the version's byte type.
+macro_rules! fmu_state_functions {
+    ($importer:ty, $byte:ty, $get:ident, $set:ident, $free:ident, $size:ident, $serialize:ident, $deserialize:ident) => {
+        /// # Safety
+        /// The FMI calling conventions.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $get(
+            c: *mut std::ffi::c_void,
+            state: *mut *mut std::ffi::c_void,
+        ) -> $crate::fmi_core::Status {
+            use $crate::fmi_core::{Call, get_fmu_state, with_instance};
+            // SAFETY: as the importer promises.
+            with_instance::<$importer>(c, stringify!($get), Call::FmuState, |inst| unsafe {
+                get_fmu_state(inst, state)
+            })
+        }
+
+        /// # Safety
+        /// The FMI calling conventions.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $set(
+            c: *mut std::ffi::c_void,
+            state: *mut std::ffi::c_void,
+        ) -> $crate::fmi_core::Status {
+            use $crate::fmi_core::{Call, set_fmu_state, with_instance};
+            // SAFETY: as the importer promises.
+            with_instance::<$importer>(c, stringify!($set), Call::FmuState, |inst| unsafe {
+                set_fmu_state(inst, state)
+            })
+        }
+
+        /// # Safety
+        /// The FMI calling conventions.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $free(
+            c: *mut std::ffi::c_void,
+            state: *mut *mut std::ffi::c_void,
+        ) -> $crate::fmi_core::Status {
+            use $crate::fmi_core::{Call, free_fmu_state, with_instance};
+            // SAFETY: as the importer promises.
+            with_instance::<$importer>(c, stringify!($free), Call::FmuState, |_| unsafe {
+                free_fmu_state(state)
+            })
+        }
+
+        /// # Safety
+        /// The FMI calling conventions.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $size(
+            c: *mut std::ffi::c_void,
+            state: *mut std::ffi::c_void,
+            size: *mut usize,
+        ) -> $crate::fmi_core::Status {
+            use $crate::fmi_core::{Call, serialized_fmu_state_size, with_instance};
+            // SAFETY: as the importer promises.
+            with_instance::<$importer>(c, stringify!($size), Call::FmuState, |_| unsafe {
+                serialized_fmu_state_size(state, size)
+            })
+        }
+
+        /// # Safety
+        /// The FMI calling conventions.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $serialize(
+            c: *mut std::ffi::c_void,
+            state: *mut std::ffi::c_void,
+            bytes: *mut $byte,
+            size: usize,
+        ) -> $crate::fmi_core::Status {
+            use $crate::fmi_core::{Call, serialize_fmu_state, with_instance};
+            // SAFETY: as the importer promises.
+            with_instance::<$importer>(c, stringify!($serialize), Call::FmuState, |_| unsafe {
+                serialize_fmu_state(state, bytes as *mut u8, size)
+            })
+        }
+
+        /// # Safety
+        /// The FMI calling conventions.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $deserialize(
+            c: *mut std::ffi::c_void,
+            bytes: *const $byte,
+            size: usize,
+            state: *mut *mut std::ffi::c_void,
+        ) -> $crate::fmi_core::Status {
+            use $crate::fmi_core::{Call, deserialize_fmu_state, with_instance};
+            // SAFETY: as the importer promises.
+            with_instance::<$importer>(c, stringify!($deserialize), Call::FmuState, |inst| unsafe {
+                deserialize_fmu_state(inst, bytes as *const u8, size, state)
+            })
+        }
+    };
+}
+
+pub(crate) use fmu_state_functions;

@@ -2,11 +2,11 @@
 //! a safe method, the same for FMI 2.0 and 3.0. The C functions of `fmi2` and `fmi3`
 //! only convert pointers and delegate.
 
-use super::Status;
 use super::logger::{Importer, Logger};
 use super::resources::load_unit;
 use super::snapshot::{Owner, Snapshot};
 use super::state_machine::{Call, State};
+use super::status::Status;
 use crate::contract::{
     Access, Causality, LOG_CATEGORIES, Settable, ValueType, Values, Variable, VariableTable,
 };

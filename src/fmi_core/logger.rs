@@ -1,7 +1,7 @@
 //! Messages to the importer's logger: only when logging is on, only in declared
 //! categories. How a message reaches the importer is the FMI version's [`Importer`].
 
-use super::Status;
+use super::status::Status;
 use crate::contract::LOG_CATEGORIES;
 use std::ffi::{CStr, CString};
 use std::fmt;
