@@ -1,10 +1,10 @@
-//! The hot path of every FMU (set inputs, fmi2DoStep, get outputs) never touches
+//! The hot path of every FMU (set inputs, fmi2DoStep or fmi3DoStep, get outputs) never touches
 //! the heap once the instance is initialized.
 
 mod common;
 
 use common::counting_allocator::{Counting, allocations};
-use common::fmu::{Unpacked, hot_path};
+use common::fmu::{Unpacked, hot_path, with_fmi3};
 use robofmu::Robot;
 use robofmu::contract::UnitKind;
 use robofmu::control::trajectory::Trajectory;
@@ -69,5 +69,21 @@ fn do_step_and_value_access_do_not_allocate() {
         }
         let during = allocations() - before;
         assert_eq!(during, 0, "{unit}: 49 steps allocated {during} times");
+        // The same through fmi3, whole arrays at a time.
+        let fmu3 = with_fmi3(fmu);
+        let slave3 = fmu3.instantiate_in_process();
+        let (inputs3, outputs3) = (fmu3.arrays_of(&inputs), fmu3.arrays_of(&outputs));
+        let mut run3 = |k: usize| {
+            assert_eq!(slave3.set(&inputs3, &values), Status::Ok);
+            assert_eq!(slave3.step(k as f64 * 1e-3, 1e-3), Status::Ok, "{unit} (FMI 3.0)");
+            assert_eq!(slave3.get(&outputs3, &mut out), Status::Ok);
+        };
+        run3(0);
+        let before = allocations();
+        for k in 1..50 {
+            run3(k);
+        }
+        let during = allocations() - before;
+        assert_eq!(during, 0, "{unit}: 49 fmi3 steps allocated {during} times");
     }
 }

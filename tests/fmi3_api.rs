@@ -5,25 +5,16 @@
 
 mod common;
 
-use common::fmu::{Unpacked, hot_path};
+use common::fmu::{Fmi3Folder, Unpacked, hot_path, with_fmi3};
 use common::repo_path;
 use robofmu::Robot;
-use robofmu::contract::{
-    Causality, Description, Group, SETTINGS_FILE, URDF_FILE, UnitKind, ValueType, VariableTable,
-};
+use robofmu::contract::{Causality, Group, UnitKind, ValueType, VariableTable};
 use robofmu::fmi2::types::Status;
 use robofmu::kinematics::TaskSpace;
 use robofmu::xml_tree::Element;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Mutex;
-
-/// An FMU folder of `unit` with its FMI 3.0 description beside an FMI 2.0 one.
-struct Fmi3Folder {
-    fmu2: Unpacked,
-    dir: PathBuf,
-    description: Description,
-}
 
 /// `unit` of the planar two-link arm.
 fn export(unit: UnitKind, tag: &str) -> Fmi3Folder {
@@ -36,29 +27,6 @@ fn export(unit: UnitKind, tag: &str) -> Fmi3Folder {
         TaskSpace::Planar([0, 2]),
         tag,
     ))
-}
-
-/// The FMI 2.0 FMU `fmu2` beside the same unit's FMI 3.0 folder.
-fn with_fmi3(fmu2: Unpacked) -> Fmi3Folder {
-    let resources = fmu2.dir.join("resources");
-    let read = |name: &str| std::fs::read_to_string(resources.join(name)).unwrap();
-    let loaded = robofmu::fmus::load(&read(SETTINGS_FILE), &read(URDF_FILE), &fmu2.guid).unwrap();
-    let dir = fmu2.dir.with_file_name("unpacked-fmi3");
-    copy_dir(&resources, &dir.join("resources"));
-    std::fs::write(dir.join("modelDescription.xml"), &loaded.description.xml_fmi3).unwrap();
-    Fmi3Folder {
-        fmu2,
-        dir,
-        description: loaded.description,
-    }
-}
-
-fn copy_dir(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).unwrap();
-    for entry in std::fs::read_dir(from).unwrap() {
-        let entry = entry.unwrap();
-        std::fs::copy(entry.path(), to.join(entry.file_name())).unwrap();
-    }
 }
 
 fn parse(xml: &str) -> Element {
@@ -146,10 +114,21 @@ fn pack(fmu: &Fmi3Folder, path: &Path) {
 
 #[test]
 fn fmpy_validates_every_unit_packed_as_fmi3() {
-    for unit in UnitKind::ALL {
-        let fmu = export(unit, "fmpy3");
-        let path = fmu.dir.with_file_name(format!("{unit}-fmi3.fmu"));
-        pack(&fmu, &path);
+    // The planar arm (one unit per array) and the PUMA 560's pose task (x in m and rad).
+    let planar = UnitKind::ALL.map(|unit| export(unit, "fmpy3"));
+    let pose = UnitKind::ALL.map(|unit| with_fmi3(Unpacked::export_default_robot(unit, "fmpy3-pose")));
+    for fmu in planar.iter().chain(&pose) {
+        let unit = fmu
+            .fmu2
+            .dir
+            .parent()
+            .unwrap()
+            .file_name()
+            .unwrap()
+            .to_string_lossy()
+            .into_owned();
+        let path = fmu.dir.with_file_name("fmi3.fmu");
+        pack(fmu, &path);
         let output = std::process::Command::new(repo_path(".venv/bin/python"))
             .args([
                 "-c",

@@ -4,8 +4,8 @@
 //! unit of one loop agrees on and how they map onto each unit's start values; what an
 //! FMU carries (resources/export.json and robot.urdf, modelDescription.xml) and the
 //! checks that it belongs together; the log categories; the physical units; the design
-//! file. The units (`fmus`), the FMI C API (`fmi2`), the archives (`package`) and the
-//! system files (`ssp`) import this module; it imports none of them.
+//! file. The units (`fmus`), the FMI C APIs (`fmi_core`, `fmi2`, `fmi3`), the archives
+//! (`package`) and the system files (`ssp`) import this module; it imports none of them.
 
 mod design_file;
 mod export_settings;

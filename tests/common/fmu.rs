@@ -1,13 +1,18 @@
 //! In-process FMI 2.0 harness: exports a robot's FMUs, unpacks them and drives an
-//! instance through robofmu's own C API, collecting log lines.
+//! instance through robofmu's own C API, collecting log lines; beside it the same
+//! unit's FMI 3.0 folder and an in-process fmi3 instance.
 
 #![allow(dead_code)]
 
 use robofmu::Robot;
-use robofmu::contract::{ExportSettings, LoopParameters, UnitKind, identifier};
+use robofmu::contract::{
+    Description, ExportSettings, Group, LoopParameters, SETTINGS_FILE, URDF_FILE, UnitKind, ValueType,
+    identifier,
+};
 use robofmu::defaults::loop_defaults;
 use robofmu::fmi2::types::{CallbackFunctions, Component, ComponentEnvironment, FmiString, FmuState, Status};
 use robofmu::fmi2::*;
+use robofmu::fmi3;
 use robofmu::kinematics::TaskSpace;
 use robofmu::package::{FmuArchive, PlatformLibrary, export_fmu};
 use std::ffi::{CStr, CString, c_int};
@@ -318,4 +323,127 @@ pub fn hot_path(
         _ => vec![1e-3; inputs.len()],
     };
     (inputs, values, outputs)
+}
+
+/// An FMU folder of a unit with its FMI 3.0 description, beside the FMI 2.0 one.
+pub struct Fmi3Folder {
+    pub fmu2: Unpacked,
+    pub dir: PathBuf,
+    pub description: Description,
+}
+
+/// The FMI 2.0 FMU `fmu2` beside the same unit's FMI 3.0 folder.
+pub fn with_fmi3(fmu2: Unpacked) -> Fmi3Folder {
+    let resources = fmu2.dir.join("resources");
+    let read = |name: &str| std::fs::read_to_string(resources.join(name)).unwrap();
+    let loaded = robofmu::fmus::load(&read(SETTINGS_FILE), &read(URDF_FILE), &fmu2.guid).unwrap();
+    let dir = fmu2.dir.with_file_name("unpacked-fmi3");
+    std::fs::create_dir_all(dir.join("resources")).unwrap();
+    for entry in std::fs::read_dir(&resources).unwrap() {
+        let entry = entry.unwrap();
+        std::fs::copy(entry.path(), dir.join("resources").join(entry.file_name())).unwrap();
+    }
+    std::fs::write(dir.join("modelDescription.xml"), &loaded.description.xml_fmi3).unwrap();
+    Fmi3Folder {
+        fmu2,
+        dir,
+        description: loaded.description,
+    }
+}
+
+impl Fmi3Folder {
+    /// The FMI 3.0 value references of the whole arrays the FMI 2.0 references `vrs`
+    /// (of Reals) list one after the other.
+    pub fn arrays_of(&self, vrs: &[u32]) -> Vec<u32> {
+        let table = &self.description.table;
+        let mut arrays = Vec::new();
+        let mut at = 0;
+        while at < vrs.len() {
+            let k = table
+                .groups
+                .iter()
+                .position(|g| {
+                    table.group_values(g)
+                        == (
+                            ValueType::Real,
+                            vrs[at] as usize..vrs[at] as usize + g.variables.len(),
+                        )
+                })
+                .expect("whole arrays");
+            arrays.push(Group::reference(k));
+            at += table.groups[k].variables.len();
+        }
+        arrays
+    }
+
+    /// An instance through robofmu's own fmi3 functions, initialized at t = 0.
+    pub fn instantiate_in_process(&self) -> Instance3 {
+        let token = CString::new(self.fmu2.guid.clone()).unwrap();
+        let path = CString::new(self.dir.join("resources").display().to_string()).unwrap();
+        // SAFETY: valid C strings; no callbacks.
+        let c = unsafe {
+            fmi3::fmi3InstantiateCoSimulation(
+                c"in-process".as_ptr(),
+                token.as_ptr(),
+                path.as_ptr(),
+                false,
+                false,
+                false,
+                false,
+                std::ptr::null(),
+                0,
+                std::ptr::null_mut(),
+                None,
+                None,
+            )
+        };
+        assert!(!c.is_null());
+        assert_eq!(
+            fmi3::fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
+            Status::Ok
+        );
+        assert!(fmi3::fmi3ExitInitializationMode(c) <= Status::Warning);
+        Instance3 { c }
+    }
+}
+
+/// An instance of robofmu's fmi3 functions, freed when dropped.
+pub struct Instance3 {
+    pub c: *mut std::ffi::c_void,
+}
+
+impl Instance3 {
+    pub fn set(&self, vrs: &[u32], values: &[f64]) -> Status {
+        // SAFETY: the arrays given.
+        unsafe { fmi3::fmi3SetFloat64(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) }
+    }
+
+    pub fn get(&self, vrs: &[u32], out: &mut [f64]) -> Status {
+        // SAFETY: the buffer given.
+        unsafe { fmi3::fmi3GetFloat64(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), out.len()) }
+    }
+
+    pub fn step(&self, t: f64, h: f64) -> Status {
+        let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
+        // SAFETY: writable results.
+        unsafe {
+            fmi3::fmi3DoStep(
+                self.c,
+                t,
+                h,
+                true,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut last,
+            )
+        }
+    }
+}
+
+impl Drop for Instance3 {
+    fn drop(&mut self) {
+        // SAFETY: the instance this value owns.
+        unsafe { fmi3::fmi3FreeInstance(self.c) };
+    }
 }
