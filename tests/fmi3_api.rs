@@ -1,7 +1,8 @@
 //! The FMI 3.0 side of the shared library: the 3.0 modelDescription.xml of every
-//! unit (arrays, structure, capability flags; FMPy's validator, an independent
-//! oracle, on a hand-packed FMU), and the fmi3 C API driven in-process against the
-//! FMI 2.0 API of the same unit.
+//! unit (arrays, structure, capability flags; FMPy's validator and simulator,
+//! independent oracles, on hand-packed FMUs), and the fmi3 C API of the built
+//! librobofmu.so, loaded as an importer loads it, against the FMI 2.0 API of the same
+//! unit.
 
 mod common;
 
@@ -91,7 +92,7 @@ fn pack(fmu: &Fmi3Folder, path: &Path) {
         .unwrap()
         .attribute("modelIdentifier")
         .unwrap();
-    let library = std::fs::read(repo_path("target/release/librobofmu.so")).unwrap();
+    let library = std::fs::read(common::library_of_this_build()).unwrap();
     let file = std::fs::File::create(path).unwrap();
     let mut zip = zip::ZipWriter::new(file);
     let options = zip::write::SimpleFileOptions::default();
@@ -201,7 +202,7 @@ fn log3(tag: usize) -> Vec<String> {
 impl Fmi3 {
     fn load() -> Fmi3 {
         // SAFETY: robofmu's own library, whose initializers are plain Rust.
-        let library = unsafe { libloading::Library::new(repo_path("target/release/librobofmu.so")) }.unwrap();
+        let library = unsafe { libloading::Library::new(common::library_of_this_build()) }.unwrap();
         // SAFETY: each symbol has the signature of fmi3FunctionTypes.h.
         unsafe {
             macro_rules! sym {
@@ -429,7 +430,7 @@ fn bad_fmi3_calls_are_errors_that_say_why_and_stick_until_reset() {
     };
     // Stepping before initialization: an illegal call, and the step asks to stop.
     assert_eq!(slave.step(0.0, 1e-3), (3, true, 0.0));
-    logged("fmi3DoStep: illegal call sequence");
+    logged("fmi3DoStep: illegal call sequence: not allowed in state Instantiated");
     // In the Error state the getters still answer; stepping does not.
     assert!(slave.get(&[q], 2).is_ok());
     assert_eq!(slave.step(0.0, 1e-3).0, 3);
@@ -462,6 +463,11 @@ fn bad_fmi3_calls_are_errors_that_say_why_and_stick_until_reset() {
         assert_eq!(slave.step(0.0, 1e-3).0, 3, "{message}");
         reset();
     }
+    // Step Mode by its FMI 3.0 name.
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { (api.exit_initialization)(slave.c) }, 3);
+    logged("fmi3ExitInitializationMode: illegal call sequence: not allowed in state Step Mode");
+    reset();
     // A Boolean output read as Float64 names its type.
     let outside = reference(table, "outside_limits");
     assert_eq!(slave.get(&[outside], 2), Err(3));

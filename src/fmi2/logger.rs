@@ -2,7 +2,7 @@
 //! message is never a format string.
 
 use super::types::CallbackFunctions;
-use crate::fmi_core::{Importer, Status};
+use crate::fmi_core::{Importer, State, Status};
 use std::ffi::{CStr, CString};
 
 pub struct Fmi2Importer {
@@ -13,6 +13,17 @@ pub struct Fmi2Importer {
 impl Importer for Fmi2Importer {
     const RESET: &'static str = "fmi2Reset";
     const SET_FMU_STATE: &'static str = "fmi2SetFMUstate";
+
+    fn state_name(state: State) -> &'static str {
+        match state {
+            State::Instantiated => "Instantiated",
+            State::InitializationMode => "InitializationMode",
+            State::StepComplete => "StepComplete",
+            State::Terminated => "Terminated",
+            State::Error => "Error",
+            State::Fatal => "Fatal",
+        }
+    }
 
     fn emit(&self, status: Status, category: &CStr, message: &CStr) {
         let Some(logger) = self.callbacks.logger else {

@@ -132,8 +132,8 @@ impl<I: Importer> Instance<I> {
                 Status::Error,
                 0,
                 format_args!(
-                    "{function}: illegal call sequence: not allowed in state {:?}{}",
-                    self.state,
+                    "{function}: illegal call sequence: not allowed in state {}{}",
+                    I::state_name(self.state),
                     if self.state == State::Error {
                         format!(
                             " (after an error: {}, or {} of a state saved before it)",

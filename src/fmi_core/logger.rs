@@ -1,6 +1,7 @@
 //! Messages to the importer's logger: only when logging is on, only in declared
 //! categories. How a message reaches the importer is the FMI version's [`Importer`].
 
+use super::state_machine::State;
 use super::status::Status;
 use crate::contract::LOG_CATEGORIES;
 use std::ffi::{CStr, CString};
@@ -13,6 +14,9 @@ pub trait Importer {
     const RESET: &'static str;
     /// The function that leaves the Error state by restoring a saved state.
     const SET_FMU_STATE: &'static str;
+
+    /// The name the version's standard gives `state`.
+    fn state_name(state: State) -> &'static str;
 
     /// Hands one message to the importer's logger, if it gave one.
     fn emit(&self, status: Status, category: &CStr, message: &CStr);
