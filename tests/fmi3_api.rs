@@ -176,6 +176,9 @@ struct Fmi3 {
     get_state: unsafe extern "C" fn(*mut c_void, *mut *mut c_void) -> c_int,
     set_state: unsafe extern "C" fn(*mut c_void, *mut c_void) -> c_int,
     free_state: unsafe extern "C" fn(*mut c_void, *mut *mut c_void) -> c_int,
+    serialized_size: unsafe extern "C" fn(*mut c_void, *mut c_void, *mut usize) -> c_int,
+    serialize: unsafe extern "C" fn(*mut c_void, *mut c_void, *mut u8, usize) -> c_int,
+    deserialize: unsafe extern "C" fn(*mut c_void, *const u8, usize, *mut *mut c_void) -> c_int,
     reset: unsafe extern "C" fn(*mut c_void) -> c_int,
 }
 
@@ -223,6 +226,9 @@ impl Fmi3 {
                 get_state: sym!(b"fmi3GetFMUState"),
                 set_state: sym!(b"fmi3SetFMUState"),
                 free_state: sym!(b"fmi3FreeFMUState"),
+                serialized_size: sym!(b"fmi3SerializedFMUStateSize"),
+                serialize: sym!(b"fmi3SerializeFMUState"),
+                deserialize: sym!(b"fmi3DeserializeFMUState"),
                 reset: sym!(b"fmi3Reset"),
                 _library: library,
             }
@@ -476,7 +482,7 @@ fn bad_fmi3_calls_are_errors_that_say_why_and_stick_until_reset() {
 }
 
 #[test]
-fn fmi3_states_restore_the_simulation_bit_for_bit() {
+fn fmi3_states_restore_and_serialize_the_simulation_bit_for_bit() {
     let api = Fmi3::load();
     let fmu = export(UnitKind::Manipulator, "state3");
     let table = &fmu.description.table;
@@ -508,6 +514,46 @@ fn fmi3_states_restore_the_simulation_bit_for_bit() {
     assert_eq!(
         first.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
         again.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    );
+    // Serialized and read back by another instance, the state goes on alike; a
+    // corrupted copy is refused by its checksum.
+    let mut size = 0;
+    // SAFETY: the state taken above and a buffer of the size reported.
+    let bytes = unsafe {
+        assert_eq!((api.serialized_size)(slave.c, state, &mut size), 0);
+        let mut bytes = vec![0u8; size];
+        assert_eq!((api.serialize)(slave.c, state, bytes.as_mut_ptr(), size), 0);
+        bytes
+    };
+    let other = Slave3::instantiate(&api, &fmu, 301);
+    let mut copy = std::ptr::null_mut();
+    // SAFETY: the bytes and a fresh slot.
+    unsafe {
+        assert_eq!((api.deserialize)(other.c, bytes.as_ptr(), size, &mut copy), 0);
+        assert_eq!((api.set_state)(other.c, copy), 0);
+        assert_eq!((api.free_state)(other.c, &mut copy), 0);
+    }
+    for k in 50..100 {
+        assert_eq!(other.step(k as f64 * 1e-3, 1e-3).0, 0);
+    }
+    let copied = other.get(&[q, qd, 0], 5).unwrap();
+    assert_eq!(
+        first.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+        copied.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    );
+    let mut corrupted = bytes.clone();
+    corrupted[size / 2] ^= 1;
+    // SAFETY: the bytes and a fresh slot.
+    assert_eq!(
+        unsafe { (api.deserialize)(other.c, corrupted.as_ptr(), size, &mut copy) },
+        3
+    );
+    assert!(
+        log3(other.tag)
+            .iter()
+            .any(|m| m.contains("checksum does not match")),
+        "{:?}",
+        log3(other.tag)
     );
     // SAFETY: the state taken above, freed once.
     assert_eq!(unsafe { (api.free_state)(slave.c, &mut state) }, 0);
