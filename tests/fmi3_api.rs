@@ -180,6 +180,7 @@ struct Fmi3 {
     serialize: unsafe extern "C" fn(*mut c_void, *mut c_void, *mut u8, usize) -> c_int,
     deserialize: unsafe extern "C" fn(*mut c_void, *const u8, usize, *mut *mut c_void) -> c_int,
     reset: unsafe extern "C" fn(*mut c_void) -> c_int,
+    terminate: unsafe extern "C" fn(*mut c_void) -> c_int,
 }
 
 type FmiString = *const c_char;
@@ -230,6 +231,7 @@ impl Fmi3 {
                 serialize: sym!(b"fmi3SerializeFMUState"),
                 deserialize: sym!(b"fmi3DeserializeFMUState"),
                 reset: sym!(b"fmi3Reset"),
+                terminate: sym!(b"fmi3Terminate"),
                 _library: library,
             }
         }
@@ -644,5 +646,142 @@ fn fmpy_simulates_every_unit_as_fmi3_as_robofmu_does_as_fmi2() {
             compared += 1;
         }
         assert!(compared > 0, "{unit}: FMPy recorded {:?}", recorded.keys());
+    }
+}
+
+/// Where the FMI 3.0 Co-Simulation state machine (without Event Mode) is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Mode {
+    Instantiated,
+    Initialization,
+    Step,
+    Terminated,
+    Error,
+}
+
+#[test]
+fn random_fmi3_call_sequences_follow_the_state_machine() {
+    use Mode::*;
+    use rand::rngs::StdRng;
+    use rand::{RngExt, SeedableRng};
+    let api = Fmi3::load();
+    let mut rng = StdRng::seed_from_u64(3);
+    for (k, unit) in [UnitKind::Manipulator, UnitKind::Rmrc, UnitKind::DrivenManipulator]
+        .into_iter()
+        .enumerate()
+    {
+        let fmu = export(unit, "seq3");
+        let table = &fmu.description.table;
+        let inputs = groups(table, Causality::Input, ValueType::Real);
+        let outputs = groups(table, Causality::Output, ValueType::Real);
+        let (out3, out2): (Vec<u32>, Vec<Vec<u32>>) = outputs.into_iter().unzip();
+        let n_out = out2.concat().len();
+        let slave = Slave3::instantiate(&api, &fmu, 500 + k);
+        let mut mode = Instantiated;
+        let mut saved: Option<(*mut c_void, Mode, f64)> = None;
+        let mut time = 0.0;
+        let (mut steps, mut errors) = (0, 0);
+        for call in 0..3000 {
+            // Half the calls carry the simulation on, so that every state is reached.
+            let choice = if rng.random_range(0..2) == 0 {
+                match mode {
+                    Instantiated => 0,
+                    Initialization => 1,
+                    Step => [2, 2, 2, 4, 9][rng.random_range(0..5)],
+                    Terminated | Error => 3,
+                }
+            } else {
+                rng.random_range(0..10)
+            };
+            let allowed = match choice {
+                0 => mode == Instantiated,
+                1 => mode == Initialization,
+                2 | 6 => mode == Step,
+                3 | 7 | 8 => true,
+                4 => matches!(mode, Instantiated | Initialization | Step),
+                _ => matches!(mode, Initialization | Step | Terminated | Error),
+            };
+            // SAFETY: a live instance; buffers of the sizes passed.
+            let status = unsafe {
+                match choice {
+                    0 => (api.enter_initialization)(slave.c, false, 0.0, 0.0, false, 0.0),
+                    1 => (api.exit_initialization)(slave.c),
+                    2 => {
+                        let h = [1e-3, 1e-3, 2e-3, 0.0, -1e-3, f64::NAN][rng.random_range(0..6)];
+                        let (status, terminate, last) = slave.step(time, h);
+                        assert_eq!(terminate, status >= 3, "call {call}");
+                        if status <= 1 {
+                            time += h;
+                        }
+                        assert_eq!(last, time, "call {call}");
+                        status
+                    }
+                    3 => (api.reset)(slave.c),
+                    4 => {
+                        let (vr, elements) = &inputs[rng.random_range(0..inputs.len())];
+                        let x = [0.1, -0.2, 0.05, f64::NAN, 1e308, f64::INFINITY][rng.random_range(0..6)];
+                        slave.set(&[*vr], &vec![x; elements.len()])
+                    }
+                    6 => (api.terminate)(slave.c),
+                    7 => {
+                        if let Some((state, ..)) = saved.as_mut() {
+                            (api.free_state)(slave.c, state);
+                        }
+                        let mut state = std::ptr::null_mut();
+                        let status = (api.get_state)(slave.c, &mut state);
+                        saved = Some((state, mode, time));
+                        status
+                    }
+                    8 => match saved {
+                        Some((state, ..)) => (api.set_state)(slave.c, state),
+                        None => 0,
+                    },
+                    _ => match slave.get(&out3, n_out) {
+                        Ok(values) => {
+                            assert!(values.iter().all(|x| x.is_finite()), "call {call}: {values:?}");
+                            0
+                        }
+                        Err(status) => status,
+                    },
+                }
+            };
+            assert!(
+                status != 4,
+                "{unit}: call {call} was fatal: {:?}",
+                log3(slave.tag)
+            );
+            steps += (choice == 2 && status <= 1) as usize;
+            errors += (status == 3) as usize;
+            if !allowed {
+                assert_eq!(status, 3, "{unit}: call {call} ({choice}) in {mode:?}");
+            }
+            mode = match (status, choice) {
+                (3.., _) => Error,
+                (_, 0) => Initialization,
+                (_, 1) => Step,
+                (_, 3) => {
+                    time = 0.0;
+                    Instantiated
+                }
+                (_, 6) => Terminated,
+                (_, 8) => match saved {
+                    Some((_, saved_mode, saved_time)) => {
+                        time = saved_time;
+                        saved_mode
+                    }
+                    None => mode,
+                },
+                _ => mode,
+            };
+        }
+        println!("{unit}: 3000 calls, {steps} steps taken, {errors} errors");
+        assert!(
+            steps > 50 && errors > 50,
+            "{unit}: {steps} steps, {errors} errors"
+        );
+        if let Some((mut state, ..)) = saved {
+            // SAFETY: the last state taken.
+            unsafe { (api.free_state)(slave.c, &mut state) };
+        }
     }
 }
