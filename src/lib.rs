@@ -1,4 +1,4 @@
-//! robofmu: operational-space control of industrial robots as FMI 2.0
+//! robofmu: operational-space control of industrial robots as FMI 2.0 (and 3.0)
 //! Co-Simulation units, built from the robot's URDF.
 //!
 //! The model ([`Robot`], immutable) and the algorithms' buffers ([`Workspace`],
@@ -11,6 +11,8 @@ pub mod defaults;
 pub mod design;
 pub mod dynamics;
 pub mod fmi2;
+pub mod fmi3;
+pub mod fmi_core;
 pub mod fmus;
 pub mod kinematics;
 pub mod master;
