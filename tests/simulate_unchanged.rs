@@ -53,7 +53,9 @@ fn export(urdf: Option<&str>, task: TaskSpace, library: &Path, out: &Path) -> St
     };
     let plan = ExportPlan::new(&loaded, &request).unwrap();
     let library = linux_library(Some(library)).unwrap();
-    plan.closed_loop(&loaded, false).write(&[library], out).unwrap();
+    plan.closed_loop(&loaded, false, &FmiVersion::ALL)
+        .write(&[library], out)
+        .unwrap();
     plan.name
 }
 

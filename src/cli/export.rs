@@ -1,5 +1,5 @@
-//! `robofmu export`: the co-simulation units of a robot as FMI 2.0 FMUs, and the
-//! closed loops they make as SSP systems.
+//! `robofmu export`: the co-simulation units of a robot as FMI 2.0 and FMI 3.0 FMUs,
+//! and the closed loops they make as SSP systems.
 
 use super::{Numbers, RobotArgs, USAGE_ERROR, fail, parse_vector, refuse};
 use robofmu::Robot;
@@ -10,7 +10,7 @@ use robofmu::defaults::{PERIOD, StepLimits};
 use robofmu::design::{ExportPlan, ExportRequest, LoopSource, vector};
 use robofmu::fmus::RK4_FRICTION_MARGIN;
 use robofmu::kinematics::TaskSpace;
-use robofmu::package::{LibraryError, PlatformLibrary, linux_library, platform_library};
+use robofmu::package::{FmiVersion, LibraryError, PlatformLibrary, linux_library, platform_library};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -18,7 +18,9 @@ use std::process::ExitCode;
 /// with its PI drive inside, for drive gains past the co-simulation step limit) and
 /// _Trajectory as FMI 2.0 Co-Simulation FMUs (linux64), and the closed loops they make
 /// as SSP 1.0 systems: <NAME>_System.ssp (Trajectory, Rmrc, PiDrive, Manipulator) and
-/// <NAME>_DrivenSystem.ssp (Trajectory, Rmrc, DrivenManipulator).
+/// <NAME>_DrivenSystem.ssp (Trajectory, Rmrc, DrivenManipulator). The same units as
+/// FMI 3.0 FMUs (x86_64-linux, vectors as arrays) are <NAME>_Rmrc_fmi3.fmu, ... beside
+/// them, in <NAME>_System_fmi3.ssp and <NAME>_DrivenSystem_fmi3.ssp (see --fmi).
 ///
 /// Every unit starts from the same state: q0 (given, or chosen inside the joint
 /// limits and away from singularities), the trajectory a small circle about x(q0),
@@ -81,6 +83,11 @@ pub struct ExportArgs {
     /// The robofmu shared library to package [default: librobofmu.so next to this program].
     #[arg(long, value_name = "FILE")]
     library: Option<PathBuf>,
+    /// The FMI versions to write: 2 (NAME_Rmrc.fmu, ..., NAME_System.ssp), 3
+    /// (NAME_Rmrc_fmi3.fmu, ..., NAME_System_fmi3.ssp) or both, side by side in --out;
+    /// the units of both are the same, with the same numbers.
+    #[arg(long, value_name = "VERSION", default_value = "both", value_parser = ["2", "3", "both"])]
+    fmi: String,
 }
 
 pub fn run(args: &ExportArgs) -> ExitCode {
@@ -110,7 +117,11 @@ pub fn run(args: &ExportArgs) -> ExitCode {
     };
     println!("drive trains: {}", loaded.drives);
     print!("{}", describe_loop(&loaded.robot, &plan));
-    match plan.closed_loop(&loaded, args.force).write(&libraries, &args.out) {
+    let versions = FmiVersion::parse_selection(&args.fmi).expect("clap checked the FMI version");
+    match plan
+        .closed_loop(&loaded, args.force, &versions)
+        .write(&libraries, &args.out)
+    {
         Ok(written) => {
             for line in written {
                 println!("{line}");

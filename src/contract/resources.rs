@@ -10,6 +10,7 @@ use crate::kinematics::TaskSpace;
 use crate::model::Robot;
 
 /// A unit's modelDescription.xml, its GUID and the variable table it comes from.
+#[derive(Clone)]
 pub struct Description {
     pub xml: String,
     pub guid: String,

@@ -12,7 +12,7 @@ use crate::control::trajectory_table::{TableEnd, TableFile};
 use crate::defaults::{LoopDefaults, PERIOD, StepLimits, loop_defaults, loop_defaults_for};
 use crate::fmus::friction_substep;
 use crate::kinematics::TaskSpace;
-use crate::package::ClosedLoopExport;
+use crate::package::{ClosedLoopExport, FmiVersion};
 use crate::workspace::Workspace;
 use serde_json::Value;
 use std::path::Path;
@@ -132,7 +132,12 @@ impl ExportPlan {
     }
 
     /// The FMUs and systems to write for `loaded`.
-    pub fn closed_loop<'a>(&'a self, loaded: &'a LoadedRobot, force: bool) -> ClosedLoopExport<'a> {
+    pub fn closed_loop<'a>(
+        &'a self,
+        loaded: &'a LoadedRobot,
+        force: bool,
+        versions: &'a [FmiVersion],
+    ) -> ClosedLoopExport<'a> {
         ClosedLoopExport {
             robot: &loaded.robot,
             urdf_text: &loaded.urdf_text,
@@ -143,6 +148,7 @@ impl ExportPlan {
             step: self.step,
             stop: self.stop,
             force,
+            versions,
         }
     }
 }

@@ -22,7 +22,7 @@ use crate::contract::{DriveGains, LoopParameters};
 use crate::defaults::{DriveDefaults, IntegralRule, StepLimits, drive_defaults};
 use crate::dynamics::gravity;
 use crate::master::{self, Scheme, Tracking};
-use crate::package::{ClosedLoopExport, PlatformLibrary};
+use crate::package::{ClosedLoopExport, FmiVersion, PlatformLibrary};
 use crate::progress::Progress;
 use crate::tuning::certificate::GainPattern;
 use crate::tuning::{
@@ -249,6 +249,7 @@ impl Practical {
             step,
             stop,
             force: false,
+            versions: &[FmiVersion::Fmi2],
         }
         .write(&[library], folder.path())?;
         let system = folder.path().join(format!("{name}_System.ssp"));

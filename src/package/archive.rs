@@ -1,7 +1,9 @@
 //! The .fmu archive: modelDescription.xml, the shared library under
-//! binaries/linux64/<modelIdentifier>.so, and resources/ (the URDF as given, and
-//! the export settings).
+//! binaries/<platform>/<modelIdentifier>.so (FMI 2.0's `linux64`, FMI 3.0's
+//! `x86_64-linux`), and resources/ (the URDF as given, and the export settings).
 
+use super::fmi_version::FmiVersion;
+use super::platform_binary::fmi3_platform;
 use crate::contract::{Description, ExportSettings, SETTINGS_FILE, URDF_FILE, VariableTable};
 use crate::fmus::describe;
 use crate::model::Robot;
@@ -15,7 +17,7 @@ pub struct ExportedFmu {
     pub table: VariableTable,
 }
 
-/// Writes `<out_dir>/<modelIdentifier>.fmu` and returns its path and GUID.
+/// Writes `<out_dir>/<modelIdentifier>.fmu` (FMI 2.0) and returns its path and GUID.
 pub fn export_fmu(
     settings: ExportSettings,
     robot: &Robot,
@@ -24,27 +26,53 @@ pub fn export_fmu(
     out_dir: &Path,
 ) -> Result<ExportedFmu, String> {
     let description = describe(&settings, robot, urdf_text)?;
-    write_fmu(settings, description, urdf_text, libraries, out_dir)
+    write_fmu(
+        settings,
+        description,
+        FmiVersion::Fmi2,
+        urdf_text,
+        libraries,
+        out_dir,
+    )
 }
 
-/// Writes the FMU of `settings` with its `description` (from [`describe`]).
+/// The file name of a unit's FMU of `version`: `<modelIdentifier>.fmu`, `<modelIdentifier>_fmi3.fmu`.
+pub fn fmu_file_name(settings: &ExportSettings, version: FmiVersion) -> String {
+    format!("{}{}.fmu", settings.model_identifier(), version.file_suffix())
+}
+
+/// Writes the FMU of `settings` as `version` with its `description` (from [`describe`]).
 pub fn write_fmu(
     mut settings: ExportSettings,
     description: Description,
+    version: FmiVersion,
     urdf_text: &str,
     libraries: &[PlatformLibrary],
     out_dir: &Path,
 ) -> Result<ExportedFmu, String> {
     let id = settings.model_identifier();
-    let Description { xml, guid, table, .. } = description;
+    let Description {
+        xml,
+        guid,
+        table,
+        xml_fmi3,
+    } = description;
     settings.guid = guid.clone();
     std::fs::create_dir_all(out_dir).map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
-    let path = out_dir.join(format!("{id}.fmu"));
+    let path = out_dir.join(fmu_file_name(&settings, version));
     let settings_json = serde_json::to_string_pretty(&settings).expect("settings serialize");
+    let xml = match version {
+        FmiVersion::Fmi2 => xml,
+        FmiVersion::Fmi3 => xml_fmi3,
+    };
     let mut entries: Vec<(String, &[u8])> = vec![("modelDescription.xml".into(), xml.as_bytes())];
     for library in libraries {
+        let folder = match version {
+            FmiVersion::Fmi2 => library.platform,
+            FmiVersion::Fmi3 => fmi3_platform(library.platform).expect("a checked FMI 2.0 platform"),
+        };
         entries.push((
-            format!("binaries/{}/{id}.{}", library.platform, library.extension),
+            format!("binaries/{folder}/{id}.{}", library.extension),
             &library.bytes,
         ));
     }

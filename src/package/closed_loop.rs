@@ -1,6 +1,8 @@
-//! One export: every unit's FMU and the two closed-loop systems they make.
+//! One export: every unit's FMU and the two closed-loop systems they make, for each FMI
+//! version asked for.
 
-use super::archive::{PlatformLibrary, write_fmu};
+use super::archive::{PlatformLibrary, fmu_file_name, write_fmu};
+use super::fmi_version::FmiVersion;
 use super::fmu_reader::FmuArchive;
 use super::system_archive::{PackagedUnit, Plant, SystemSource, export_system};
 use crate::Robot;
@@ -24,6 +26,8 @@ pub struct ClosedLoopExport<'a> {
     pub stop: f64,
     /// Overwrite FMUs of another export with the same names.
     pub force: bool,
+    /// The FMI versions to write the units and systems as.
+    pub versions: &'a [FmiVersion],
 }
 
 impl ClosedLoopExport<'_> {
@@ -47,45 +51,63 @@ impl ClosedLoopExport<'_> {
             .collect::<Result<Vec<_>, String>>()?;
         if !self.force {
             for (_, settings, description) in &described {
-                let path = out.join(format!("{}.fmu", settings.model_identifier()));
-                refuse_overwrite(&path, &description.guid)?;
+                for &version in self.versions {
+                    refuse_overwrite(&out.join(fmu_file_name(settings, version)), &description.guid)?;
+                }
             }
         }
         let mut written = Vec::new();
-        let mut units = Vec::new();
+        let mut units: Vec<Vec<PackagedUnit>> = self.versions.iter().map(|_| Vec::new()).collect();
         for (unit, settings, description) in described {
-            let fmu = write_fmu(settings, description, self.urdf_text, libraries, out)?;
-            written.push(format!("{}  {}", fmu.path.display(), fmu.guid));
-            units.push(PackagedUnit {
-                unit,
-                path: fmu.path,
-                table: fmu.table,
-            });
+            for (k, &version) in self.versions.iter().enumerate() {
+                let fmu = write_fmu(
+                    settings.clone(),
+                    description.clone(),
+                    version,
+                    self.urdf_text,
+                    libraries,
+                    out,
+                )?;
+                written.push(format!("{}  {}", fmu.path.display(), fmu.guid));
+                units[k].push(PackagedUnit {
+                    unit,
+                    path: fmu.path,
+                    table: fmu.table,
+                });
+            }
         }
-        let system = SystemSource {
-            name: self.name,
-            target: DesignTarget::of(self.robot, self.urdf_text, self.task),
-            guarantee: self.guarantee.clone(),
-            units: &units,
-            step_size: self.step,
-            stop_time: self.stop,
-        };
-        for plant in Plant::ALL {
-            written.push(export_system(&system, plant, out)?.display().to_string());
+        for (units, &version) in units.iter().zip(self.versions) {
+            let system = SystemSource {
+                name: self.name,
+                version,
+                target: DesignTarget::of(self.robot, self.urdf_text, self.task),
+                guarantee: self.guarantee.clone(),
+                units,
+                step_size: self.step,
+                stop_time: self.stop,
+            };
+            for plant in Plant::ALL {
+                written.push(export_system(&system, plant, out)?.display().to_string());
+            }
         }
         Ok(written)
     }
 }
 
 /// Err when `path` holds an FMU other than the one with `guid` (a re-export of the same
-/// unit has the same GUID and is overwritten).
+/// unit has the same GUID, FMI 3.0's instantiation token, and is overwritten).
 fn refuse_overwrite(path: &Path, guid: &str) -> Result<(), String> {
     if !path.exists() {
         return Ok(());
     }
     let existing = FmuArchive::open(path)
         .and_then(|fmu| fmu.model_description())
-        .map(|description| description.attribute("guid").unwrap_or_default().to_string());
+        .map(|description| {
+            let token = description
+                .attribute("guid")
+                .or(description.attribute("instantiationToken"));
+            token.unwrap_or_default().to_string()
+        });
     match existing {
         Ok(existing) if existing == guid => Ok(()),
         Ok(existing) => Err(format!(

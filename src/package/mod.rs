@@ -1,19 +1,23 @@
 //! Writing and reading FMU and SSP archives: the .fmu zip around a unit's
 //! modelDescription.xml, the closed-loop .ssp systems of one export, the platform
-//! libraries they carry, and the validation of an FMU against the FMI 2.0 rules.
+//! libraries they carry, and the validation of an FMU against the FMI 2.0 or 3.0 rules.
 
 mod archive;
 mod closed_loop;
+mod fmi_version;
 mod fmu_reader;
 mod library_file;
 mod platform_binary;
 mod system_archive;
 mod validation;
 
-pub use archive::{ExportedFmu, PlatformLibrary, export_fmu, write_fmu, write_zip};
+pub use archive::{ExportedFmu, PlatformLibrary, export_fmu, fmu_file_name, write_fmu, write_zip};
 pub use closed_loop::ClosedLoopExport;
+pub use fmi_version::FmiVersion;
 pub use fmu_reader::FmuArchive;
 pub use library_file::{LibraryError, linux_library, platform_library};
-pub use platform_binary::{FMI2_CS_FUNCTIONS, PLATFORMS, PlatformBinary, read_platform_binary};
+pub use platform_binary::{
+    FMI2_CS_FUNCTIONS, PLATFORMS, PlatformBinary, fmi3_platform, read_platform_binary,
+};
 pub use system_archive::{PackagedUnit, Plant, SystemSource, closed_loop_system, export_system};
 pub use validation::{Validation, validate};

@@ -8,6 +8,16 @@ use goblin::Object;
 /// The FMI 2.0 platforms an FMU can carry: folder and library extension.
 pub const PLATFORMS: [(&str, &str); 3] = [("linux64", "so"), ("win64", "dll"), ("darwin64", "dylib")];
 
+/// The FMI 3.0 folder (`<arch>-<os>`) of each FMI 2.0 platform: the same library serves both.
+pub fn fmi3_platform(fmi2_platform: &str) -> Option<&'static str> {
+    match fmi2_platform {
+        "linux64" => Some("x86_64-linux"),
+        "win64" => Some("x86_64-windows"),
+        "darwin64" => Some("x86_64-darwin"),
+        _ => None,
+    }
+}
+
 /// The functions an FMI 2.0 Co-Simulation binary exports (FMI 2.0.x, sections 2.1 and 4.2).
 pub const FMI2_CS_FUNCTIONS: [&str; 34] = [
     "fmi2GetTypesPlatform",

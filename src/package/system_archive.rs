@@ -1,9 +1,15 @@
 //! robofmu's closed loops as SSP 1.0 systems: `<name>_System.ssp` (Trajectory, Rmrc,
 //! PiDrive, Manipulator) and `<name>_DrivenSystem.ssp` (Trajectory, Rmrc,
-//! DrivenManipulator). Each archive holds SystemStructure.ssd, its FMUs under
+//! DrivenManipulator), and `<name>_System_fmi3.ssp`, `<name>_DrivenSystem_fmi3.ssp` of
+//! the FMI 3.0 units. Each archive holds SystemStructure.ssd, its FMUs under
 //! resources/ and one .ssv parameter file per component.
+//!
+//! SSP 1.0 connects scalars, so a vector is connected element by element in either
+//! version, its connectors and parameters named `q[1]`, `q[2]`, ...: FMI 2.0's variable
+//! names, and for an FMI 3.0 array `q` its elements from 1 (as FMI 3.0 writes them).
 
 use super::archive::write_zip;
+use super::fmi_version::FmiVersion;
 use crate::contract::signals::{MEASURED_QD, Q, QD, TAU, V_ERR, VD, X, X_ERR, XD, XD_DOT, XI};
 use crate::contract::{Causality, DesignTarget, Guarantee, UnitKind, VariableTable};
 use crate::ssp::{
@@ -57,6 +63,8 @@ pub struct PackagedUnit {
 pub struct SystemSource<'a> {
     /// The export's name (the systems are `<name>_System.ssp`, ...).
     pub name: &'a str,
+    /// The FMI version of the units (FMI 3.0's systems are `<name>_System_fmi3.ssp`, ...).
+    pub version: FmiVersion,
     pub target: DesignTarget,
     pub guarantee: Option<Guarantee>,
     pub units: &'a [PackagedUnit],
@@ -179,7 +187,12 @@ pub fn closed_loop_system(source: &SystemSource, plant: Plant) -> SystemDescript
         signal(Role::DriveIntegral, drive, XI.name),
     ];
     SystemDescription {
-        name: format!("{}_{}", source.name, plant.system_suffix()),
+        name: format!(
+            "{}_{}{}",
+            source.name,
+            plant.system_suffix(),
+            source.version.file_suffix()
+        ),
         components,
         connections,
         experiment: Experiment {
@@ -222,7 +235,7 @@ fn parameter_set(kind: UnitKind, table: &VariableTable) -> ParameterSet {
     }
 }
 
-/// Writes `<out_dir>/<name>_<System|DrivenSystem>.ssp` and returns its path.
+/// Writes `<out_dir>/<name>_<System|DrivenSystem>[_fmi3].ssp` and returns its path.
 pub fn export_system(source: &SystemSource, plant: Plant, out_dir: &Path) -> Result<PathBuf, String> {
     let system = closed_loop_system(source, plant);
     let ssd = write_system(&system)?;
