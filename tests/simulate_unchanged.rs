@@ -6,12 +6,11 @@
 
 mod common;
 
-use common::library_of_this_build;
-use robofmu::design::{ExportPlan, ExportRequest, RobotSource};
+use common::{export_closed_loop, library_of_this_build};
 use robofmu::kinematics::TaskSpace;
 use robofmu::master::allocation_count::CountingAllocator;
 use robofmu::master::{Request, Scheme, simulate};
-use robofmu::package::linux_library;
+use robofmu::package::FmiVersion;
 use robofmu::progress::Progress;
 use serde_json::Value;
 use std::path::Path;
@@ -35,29 +34,6 @@ impl Progress for AllocatingProgress {
     }
 }
 const DIGITS: f64 = 1e-12;
-
-fn export(urdf: Option<&str>, task: TaskSpace, library: &Path, out: &Path) -> String {
-    let source = RobotSource {
-        urdf: urdf.map(|u| Path::new(env!("CARGO_MANIFEST_DIR")).join(u)),
-        ..RobotSource::default()
-    };
-    let loaded = source.load().unwrap();
-    let request = ExportRequest {
-        task,
-        name: None,
-        q0: None,
-        design: None,
-        step: 1e-3,
-        stop: None,
-        table: None,
-    };
-    let plan = ExportPlan::new(&loaded, &request).unwrap();
-    let library = linux_library(Some(library)).unwrap();
-    plan.closed_loop(&loaded, false, &FmiVersion::ALL)
-        .write(&[library], out)
-        .unwrap();
-    plan.name
-}
 
 /// `recorded` with the values `actual` has at its keys.
 fn refreshed(recorded: &Value, actual: &Value) -> Value {
@@ -105,15 +81,11 @@ fn the_shipped_systems_run_as_recorded() {
     let library = library_of_this_build();
     let folder = tempfile::tempdir().unwrap();
     let out = folder.path();
+    let export = |urdf, task| export_closed_loop(urdf, task, &library, out, &[FmiVersion::Fmi2]);
     let names = [
-        export(None, TaskSpace::Pose, &library, out),
-        export(
-            Some("robots/cicese_2dof.urdf"),
-            "planar-xz".parse().unwrap(),
-            &library,
-            out,
-        ),
-        export(Some("robots/ur5.urdf"), TaskSpace::Pose, &library, out),
+        export(None, TaskSpace::Pose),
+        export(Some("robots/cicese_2dof.urdf"), "planar-xz".parse().unwrap()),
+        export(Some("robots/ur5.urdf"), TaskSpace::Pose),
     ];
     for name in names {
         for system in ["System", "DrivenSystem"] {

@@ -1,4 +1,4 @@
-//! `robofmu simulate`: runs an SSP system of FMI 2.0 Co-Simulation FMUs.
+//! `robofmu simulate`: runs an SSP system of FMI 2.0 and 3.0 Co-Simulation FMUs.
 
 use super::progress_bar::with_progress;
 use super::{USAGE_ERROR, fail};
@@ -8,7 +8,9 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// Run a system (an .ssp, a folder with SystemStructure.ssd, or the .ssd) of FMI 2.0
-/// Co-Simulation FMUs, robofmu's or anyone's, with a fixed communication step.
+/// or FMI 3.0 Co-Simulation FMUs (or both), robofmu's or anyone's, with a fixed
+/// communication step. The system names an FMI 3.0 array's elements as FMI 2.0 names
+/// scalars, q[1], q[2], ... (SSP 1.0 connects scalars).
 ///
 /// The wiring comes from the system's connections (with their linear
 /// transformations and unit conversions), parameters from its bindings (.ssv files or
@@ -16,7 +18,7 @@ use std::process::ExitCode;
 /// that must change exits with code 2. The Gauss-Seidel sweep order
 /// follows each FMU's ModelStructure; an algebraic loop (an output without
 /// dependencies counts as depending on every input) is broken by a one-step delay,
-/// with a warning that names it. Every status worse than fmi2Warning and every
+/// with a warning that names it. Every status worse than a warning and every
 /// output that is not finite stops the run with the component, the call, the time
 /// and the FMU's last log lines (exit code 1); what was computed until then is still
 /// written. For a system of robofmu's, the tracking result is printed.
@@ -225,7 +227,7 @@ fn summary(report: &Report) -> String {
     for w in &s.warnings {
         let _ = writeln!(
             out,
-            "  warning: {} {} returned fmi2Warning {} time(s), first at t = {} s{}",
+            "  warning: {} {} returned a warning {} time(s), first at t = {} s{}",
             w.component,
             w.call,
             w.count,

@@ -1,143 +1,79 @@
-//! One FMU of a system: imported and instantiated with the `fmi` crate, its
-//! variables read from its own modelDescription.xml (with the ModelStructure's
-//! dependencies, which the `fmi` crate's schema does not keep).
+//! One FMU of a system, FMI 2.0 or 3.0: imported and instantiated with the `fmi` crate,
+//! its variables read from its own modelDescription.xml. The master calls every
+//! component alike, element by element; an FMI 3.0 one moves whole arrays underneath.
 
-use crate::contract::{ExportSettings, SETTINGS_FILE};
-use crate::ssp::{UnitDefinition, read_unit_definitions};
-use crate::xml_tree::{Element, parse_xml};
+use super::fmi3_import::import_fmi3;
+use super::fmi3_instance::{Fmi3Failure, Fmi3Instance};
+use super::log_capture;
+use super::model::parse_fmi2;
+pub use super::model::{Model, ValueType};
+use super::model_fmi3::parse_fmi3;
+use crate::contract::SETTINGS_FILE;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::{Fmi2Error, Fmi2Res};
-use std::collections::HashMap;
+use fmi::fmi3::import::Fmi3Import;
+use fmi::fmi3::{Fmi3Error, Fmi3Model, Fmi3Res};
 use std::path::Path;
 
+/// What a call that did not fail returned.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ValueType {
-    Real,
-    Integer,
-    Boolean,
-    String,
+pub enum Returned {
+    Ok,
+    Warning,
+    /// FMI 2.0's fmi2Pending (an asynchronous step), which this master does not wait for.
+    Pending,
 }
 
-#[derive(Clone, Debug)]
-pub struct Variable {
-    pub name: String,
-    pub vr: u32,
-    pub value_type: ValueType,
-    pub causality: String,
-    /// The Real's unit, as declared.
-    pub unit: Option<String>,
-    /// For outputs: the variables (indices into the model's list) it depends on
-    /// directly; None when the description does not say, which FMI reads as all inputs.
-    pub dependencies: Option<Vec<usize>>,
-}
-
-/// What the model description tells a master.
-pub struct Model {
-    pub variables: Vec<Variable>,
-    by_name: HashMap<String, usize>,
-    /// The UnitDefinitions of the model description.
-    pub units: Vec<UnitDefinition>,
-    /// A robofmu FMU's export settings (what it is, for which robot).
-    pub settings: Option<ExportSettings>,
-}
-
-impl Model {
-    pub fn index(&self, name: &str) -> Option<usize> {
-        self.by_name.get(name).copied()
-    }
-
-    /// Whether output `k` depends directly on any of `inputs` (indices of variables).
-    pub fn depends_on_any(&self, k: usize, inputs: &[usize]) -> bool {
-        match &self.variables[k].dependencies {
-            None => !inputs.is_empty(),
-            Some(deps) => deps.iter().any(|d| inputs.contains(d)),
-        }
-    }
-}
-
-fn parse_model(xml: &str, at: &str) -> Result<Model, String> {
-    let root = parse_xml(xml, &format!("{at}: modelDescription.xml"))?;
-    if root.child("CoSimulation").is_none() {
-        return Err(format!("{at}: the FMU has no CoSimulation interface"));
-    }
-    let mut variables = Vec::new();
-    for v in root
-        .child("ModelVariables")
-        .iter()
-        .flat_map(|m| m.children_named("ScalarVariable"))
-    {
-        let name = v.attribute("name").unwrap_or_default().to_owned();
-        let value_type = match v.children.first().map(|t| t.name.as_str()) {
-            Some("Real") => ValueType::Real,
-            Some("Integer" | "Enumeration") => ValueType::Integer,
-            Some("Boolean") => ValueType::Boolean,
-            _ => ValueType::String,
-        };
-        let vr = v
-            .attribute("valueReference")
-            .and_then(|r| r.parse().ok())
-            .ok_or_else(|| format!("{at}: variable '{name}' has no valid valueReference"))?;
-        variables.push(Variable {
-            name,
-            vr,
-            value_type,
-            causality: v.attribute("causality").unwrap_or("local").to_owned(),
-            unit: v
-                .child("Real")
-                .and_then(|r| r.attribute("unit"))
-                .map(str::to_owned),
-            dependencies: None,
-        });
-    }
-    let outputs = root
-        .child("ModelStructure")
-        .and_then(|s| s.child("Outputs"))
-        .map(|o| o.children_named("Unknown").collect::<Vec<&Element>>())
-        .unwrap_or_default();
-    for unknown in outputs {
-        let index: usize = unknown
-            .attribute("index")
-            .and_then(|i| i.parse().ok())
-            .filter(|&i: &usize| (1..=variables.len()).contains(&i))
-            .ok_or_else(|| format!("{at}: ModelStructure/Outputs has an Unknown without a valid index"))?;
-        variables[index - 1].dependencies = unknown.attribute("dependencies").map(|d| {
-            d.split_whitespace()
-                .filter_map(|i| i.parse::<usize>().ok())
-                .map(|i| i - 1)
-                .collect()
-        });
-    }
-    let by_name = variables
-        .iter()
-        .enumerate()
-        .map(|(k, v)| (v.name.clone(), k))
-        .collect();
-    Ok(Model {
-        variables,
-        by_name,
-        units: read_unit_definitions(&root, &format!("{at}: modelDescription.xml"))?,
-        settings: None,
-    })
-}
-
-/// A failed FMI call: the status and the call.
+/// A failed FMI call: the call and what it returned (e.g. `fmi2Error`).
 pub struct CallError {
     pub call: &'static str,
-    pub status: Fmi2Error,
+    pub status: &'static str,
 }
 
-pub type CallResult = Result<Fmi2Res, CallError>;
+pub type CallResult = Result<Returned, CallError>;
+
+/// The names of the calls the master makes every step, in the component's FMI version.
+pub struct CallNames {
+    pub set_real: &'static str,
+    pub get_real: &'static str,
+    pub do_step: &'static str,
+}
+
+const FMI2_CALLS: CallNames = CallNames {
+    set_real: "fmi2SetReal",
+    get_real: "fmi2GetReal",
+    do_step: "fmi2DoStep",
+};
+
+const FMI3_CALLS: CallNames = CallNames {
+    set_real: "fmi3SetFloat64",
+    get_real: "fmi3GetFloat64",
+    do_step: "fmi3DoStep",
+};
+
+enum Instance {
+    // Each instance is declared before its import, so that it is freed before the
+    // extracted FMU is deleted.
+    Fmi2 {
+        instance: Box<InstanceCS>,
+        _import: Fmi2Import,
+    },
+    Fmi3 {
+        instance: Box<Fmi3Instance>,
+        _import: Fmi3Import,
+    },
+}
 
 pub struct Component {
     pub name: String,
     pub model: Model,
     /// Where the FMU is extracted.
     pub directory: std::path::PathBuf,
-    // Declared before the import so that the instance is freed before the
-    // extracted FMU is deleted.
-    instance: InstanceCS,
-    _import: Fmi2Import,
+    pub calls: &'static CallNames,
+    instance: Instance,
+    /// The component's slot in the log capture (FMI 3.0's callback does not name it).
+    log_slot: usize,
 }
 
 /// Why an FMU could not be loaded, with the fix for FMUs that need a Python runtime.
@@ -152,115 +88,225 @@ fn load_error(at: &str, error: fmi::Error) -> String {
     }
 }
 
+/// Why instantiation failed, with what the FMU logged.
+fn instantiate_error(at: &str, name: &str, call: &str, error: fmi::Error) -> String {
+    match error {
+        fmi::Error::Instantiation => {
+            let lines = log_capture::last_lines(name);
+            format!(
+                "{at}: {call} failed{}",
+                if lines.is_empty() {
+                    " (the FMU logged nothing)".to_owned()
+                } else {
+                    format!(":\n    {}", lines.join("\n    "))
+                }
+            )
+        }
+        other => load_error(at, other),
+    }
+}
+
+fn read_description(directory: &Path, at: &str) -> Result<String, String> {
+    std::fs::read_to_string(directory.join("modelDescription.xml"))
+        .map_err(|e| format!("{at}: cannot read modelDescription.xml: {e}"))
+}
+
+fn fmi2_status(call: &'static str, status: Fmi2Error) -> CallError {
+    let status = match status {
+        Fmi2Error::Discard => "fmi2Discard",
+        Fmi2Error::Error => "fmi2Error",
+        Fmi2Error::Fatal => "fmi2Fatal",
+        Fmi2Error::TypesPlatformMismatch(_) => "a types-platform mismatch",
+    };
+    CallError { call, status }
+}
+
+fn fmi3_status(call: &'static str, status: Fmi3Error) -> CallError {
+    let status = match status {
+        Fmi3Error::Discard => "fmi3Discard",
+        Fmi3Error::Error => "fmi3Error",
+        Fmi3Error::Fatal => "fmi3Fatal",
+    };
+    CallError { call, status }
+}
+
+fn fmi2_returned(result: Result<Fmi2Res, Fmi2Error>, call: &'static str) -> CallResult {
+    match result {
+        Ok(Fmi2Res::OK) => Ok(Returned::Ok),
+        Ok(Fmi2Res::Warning) => Ok(Returned::Warning),
+        Ok(Fmi2Res::Pending) => Ok(Returned::Pending),
+        Err(status) => Err(fmi2_status(call, status)),
+    }
+}
+
+fn fmi3_returned(result: Result<Fmi3Res, Fmi3Error>, call: &'static str) -> CallResult {
+    match result {
+        Ok(Fmi3Res::OK) => Ok(Returned::Ok),
+        Ok(Fmi3Res::Warning) => Ok(Returned::Warning),
+        Err(status) => Err(fmi3_status(call, status)),
+    }
+}
+
 impl Component {
-    /// Loads `fmu` as component `name` and instantiates it (logging on); `shown` names
-    /// the FMU in messages.
+    /// Loads `fmu` (FMI 2.0 or 3.0, as its description says) as component `name` and
+    /// instantiates it (logging on); `shown` names the FMU in messages.
     pub fn load(name: &str, fmu: &Path, shown: &str) -> Result<Component, String> {
         let at = format!("component '{name}' ({shown})");
-        let import: Fmi2Import = fmi::import::from_path(fmu).map_err(|e| load_error(&at, e))?;
-        let directory = fmi::traits::FmiImport::archive_path(&import).to_owned();
-        let xml = std::fs::read_to_string(directory.join("modelDescription.xml"))
-            .map_err(|e| format!("{at}: cannot read modelDescription.xml: {e}"))?;
-        let mut model = parse_model(&xml, &at)?;
+        let version = fmi::import::peek_descr_path(fmu)
+            .map_err(|e| format!("{at}: cannot read the FMU's modelDescription.xml: {e}"))?
+            .fmi_version;
+        let log_slot = log_capture::slot(name);
+        let (mut model, directory, calls, instance) = if version.starts_with("3.") {
+            let (import, root) = import_fmi3(fmu, &at)?;
+            let directory = fmi::traits::FmiImport::archive_path(&import).to_owned();
+            let (model, layout) = parse_fmi3(&root, &at)?;
+            log_capture::calling(log_slot);
+            let instance = import
+                .instantiate_cs(name, false, true, false, false, &[])
+                .map_err(|e| instantiate_error(&at, name, "fmi3InstantiateCoSimulation", e))?;
+            let instance = Instance::Fmi3 {
+                instance: Box::new(Fmi3Instance::new(instance, layout)),
+                _import: import,
+            };
+            (model, directory, &FMI3_CALLS, instance)
+        } else if version.starts_with("2.") {
+            let import: Fmi2Import = fmi::import::from_path(fmu).map_err(|e| load_error(&at, e))?;
+            let directory = fmi::traits::FmiImport::archive_path(&import).to_owned();
+            let model = parse_fmi2(&read_description(&directory, &at)?, &at)?;
+            let instance = import
+                .instantiate_cs(name, false, true)
+                .map_err(|e| instantiate_error(&at, name, "fmi2Instantiate", e))?;
+            let instance = Instance::Fmi2 {
+                instance: Box::new(instance),
+                _import: import,
+            };
+            (model, directory, &FMI2_CALLS, instance)
+        } else {
+            return Err(format!(
+                "{at}: the FMU is FMI {version}; this master runs FMI 2.0 and 3.0 Co-Simulation FMUs"
+            ));
+        };
         model.settings = std::fs::read_to_string(directory.join("resources").join(SETTINGS_FILE))
             .ok()
             .and_then(|text| serde_json::from_str(&text).ok());
-        let instance = import.instantiate_cs(name, false, true).map_err(|e| match e {
-            fmi::Error::Instantiation => {
-                let lines = super::log_capture::last_lines(name);
-                format!(
-                    "{at}: fmi2Instantiate failed{}",
-                    if lines.is_empty() {
-                        " (the FMU logged nothing)".to_owned()
-                    } else {
-                        format!(":\n    {}", lines.join("\n    "))
-                    }
-                )
-            }
-            other => load_error(&at, other),
-        })?;
         Ok(Component {
             name: name.to_owned(),
             model,
             directory,
+            calls,
             instance,
-            _import: import,
+            log_slot,
         })
     }
 
+    /// Enters Initialization Mode (FMI 2.0: after fmi2SetupExperiment) for `start` to `stop`.
     pub fn setup(&mut self, start: f64, stop: Option<f64>) -> CallResult {
-        self.instance
-            .setup_experiment(None, start, stop)
-            .map_err(|status| CallError {
-                call: "fmi2SetupExperiment",
-                status,
-            })?;
-        self.instance
-            .enter_initialization_mode()
-            .map_err(|status| CallError {
-                call: "fmi2EnterInitializationMode",
-                status,
-            })
+        match &mut self.instance {
+            Instance::Fmi2 { instance, .. } => {
+                let call = "fmi2SetupExperiment";
+                fmi2_returned(instance.setup_experiment(None, start, stop), call)?;
+                let call = "fmi2EnterInitializationMode";
+                fmi2_returned(instance.enter_initialization_mode(), call)
+            }
+            Instance::Fmi3 { instance, .. } => {
+                log_capture::calling(self.log_slot);
+                let call = "fmi3EnterInitializationMode";
+                fmi3_returned(instance.enter_initialization_mode(start, stop), call)
+            }
+        }
     }
 
     pub fn exit_initialization(&mut self) -> CallResult {
-        self.instance
-            .exit_initialization_mode()
-            .map_err(|status| CallError {
-                call: "fmi2ExitInitializationMode",
-                status,
-            })
+        match &mut self.instance {
+            Instance::Fmi2 { instance, .. } => {
+                fmi2_returned(instance.exit_initialization_mode(), "fmi2ExitInitializationMode")
+            }
+            Instance::Fmi3 { instance, .. } => {
+                log_capture::calling(self.log_slot);
+                fmi3_returned(instance.exit_initialization_mode(), "fmi3ExitInitializationMode")
+            }
+        }
     }
 
     #[inline]
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
         if vrs.is_empty() {
-            return Ok(Fmi2Res::OK);
+            return Ok(Returned::Ok);
         }
-        self.instance.get_real(vrs, values).map_err(|status| CallError {
-            call: "fmi2GetReal",
-            status,
-        })
+        match &mut self.instance {
+            Instance::Fmi2 { instance, .. } => fmi2_returned(instance.get_real(vrs, values), "fmi2GetReal"),
+            Instance::Fmi3 { instance, .. } => {
+                log_capture::calling(self.log_slot);
+                fmi3_returned(instance.get_float64(vrs, values), "fmi3GetFloat64")
+            }
+        }
     }
 
     #[inline]
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
         if vrs.is_empty() {
-            return Ok(Fmi2Res::OK);
+            return Ok(Returned::Ok);
         }
-        self.instance.set_real(vrs, values).map_err(|status| CallError {
-            call: "fmi2SetReal",
-            status,
-        })
+        match &mut self.instance {
+            Instance::Fmi2 { instance, .. } => fmi2_returned(instance.set_real(vrs, values), "fmi2SetReal"),
+            Instance::Fmi3 { instance, .. } => {
+                log_capture::calling(self.log_slot);
+                fmi3_returned(instance.set_float64(vrs, values), "fmi3SetFloat64")
+            }
+        }
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
-        self.instance
-            .set_integer(vrs, values)
-            .map_err(|status| CallError {
-                call: "fmi2SetInteger",
-                status,
-            })
+        match &mut self.instance {
+            Instance::Fmi2 { instance, .. } => {
+                fmi2_returned(instance.set_integer(vrs, values), "fmi2SetInteger")
+            }
+            Instance::Fmi3 { instance, .. } => {
+                log_capture::calling(self.log_slot);
+                fmi3_returned(instance.set_int32(vrs, values), "fmi3SetInt32")
+            }
+        }
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
-        self.instance
-            .set_boolean(vrs, values)
-            .map_err(|status| CallError {
-                call: "fmi2SetBoolean",
-                status,
-            })
+        match &mut self.instance {
+            Instance::Fmi2 { instance, .. } => {
+                fmi2_returned(instance.set_boolean(vrs, values), "fmi2SetBoolean")
+            }
+            Instance::Fmi3 { instance, .. } => {
+                log_capture::calling(self.log_slot);
+                fmi3_returned(instance.set_boolean(vrs, values), "fmi3SetBoolean")
+            }
+        }
     }
 
     #[inline]
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
-        self.instance.do_step(t, h, true).map_err(|status| CallError {
-            call: "fmi2DoStep",
-            status,
-        })
+        match &mut self.instance {
+            Instance::Fmi2 { instance, .. } => fmi2_returned(instance.do_step(t, h, true), "fmi2DoStep"),
+            Instance::Fmi3 { instance, .. } => {
+                log_capture::calling(self.log_slot);
+                match instance.do_step(t, h) {
+                    Ok(returned) => fmi3_returned(Ok(returned), "fmi3DoStep"),
+                    Err(Fmi3Failure::Status(status)) => Err(fmi3_status("fmi3DoStep", status)),
+                    Err(Fmi3Failure::Terminate) => Err(CallError {
+                        call: "fmi3DoStep",
+                        status: "terminateSimulation = true",
+                    }),
+                }
+            }
+        }
     }
 
     pub fn terminate(&mut self) {
-        let _ = self.instance.terminate();
+        match &mut self.instance {
+            Instance::Fmi2 { instance, .. } => {
+                let _ = instance.terminate();
+            }
+            Instance::Fmi3 { instance, .. } => {
+                log_capture::calling(self.log_slot);
+                instance.terminate();
+            }
+        }
     }
 }

@@ -1,5 +1,6 @@
-//! `robofmu simulate`: a co-simulation master for SSP systems of FMI 2.0
-//! Co-Simulation FMUs, robofmu's or anyone's, imported with the `fmi` crate. The
+//! `robofmu simulate`: a co-simulation master for SSP systems of FMI 2.0 and FMI 3.0
+//! Co-Simulation FMUs (either, or both in one system), robofmu's or anyone's, imported
+//! with the `fmi` crate. The
 //! wiring comes from the system description alone; robofmu's systems add an
 //! annotation that names the closed loop's signals, so that the run can be judged.
 
@@ -8,9 +9,13 @@ mod axis;
 mod component;
 mod drive_check;
 mod exchange;
+mod fmi3_import;
+mod fmi3_instance;
 mod linear_ticks;
 mod log_capture;
 mod log_ticks;
+mod model;
+mod model_fmi3;
 mod parameters;
 mod plot;
 mod plot_panel;

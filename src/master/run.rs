@@ -7,16 +7,15 @@
 //!   point is connected as in Gauss-Seidel, so the outputs start consistent);
 //!
 //! then the point is observed, every component steps to t_k + h, and every output
-//! is read. Nothing is allocated in the loop; every status worse than fmi2Warning and
+//! is read. Nothing is allocated in the loop; every status worse than a warning and
 //! every output that is not finite ends the run.
 
 use super::allocation_count::allocations;
-use super::component::{CallError, Component};
+use super::component::{CallError, Component, Returned};
 use super::exchange::{Exchange, Ports};
 use super::log_capture::last_lines;
 use super::wiring::Wiring;
 use crate::progress::Progress;
-use fmi::fmi2::{Fmi2Error, Fmi2Res};
 use std::ops::Range;
 use std::time::{Duration, Instant};
 
@@ -127,29 +126,21 @@ impl Master<'_> {
         c: usize,
         time: f64,
         name: &'static str,
-        result: Result<Fmi2Res, CallError>,
+        result: Result<Returned, CallError>,
     ) -> Result<(), Failure> {
         match result {
-            Ok(Fmi2Res::OK) => Ok(()),
-            Ok(Fmi2Res::Warning) => {
+            Ok(Returned::Ok) => Ok(()),
+            Ok(Returned::Warning) => {
                 self.warned(c, name, time);
                 Ok(())
             }
-            Ok(Fmi2Res::Pending) => Err(self.failure(
+            Ok(Returned::Pending) => Err(self.failure(
                 c,
                 name,
                 time,
                 "returned fmi2Pending, which this master does not wait for".into(),
             )),
-            Err(CallError { call, status }) => {
-                let name = match status {
-                    Fmi2Error::Discard => "fmi2Discard",
-                    Fmi2Error::Error => "fmi2Error",
-                    Fmi2Error::Fatal => "fmi2Fatal",
-                    Fmi2Error::TypesPlatformMismatch(_) => "a types-platform mismatch",
-                };
-                Err(self.failure(c, call, time, format!("returned {name}")))
-            }
+            Err(CallError { call, status }) => Err(self.failure(c, call, time, format!("returned {status}"))),
         }
     }
 
@@ -180,7 +171,7 @@ impl Master<'_> {
         c: usize,
         time: f64,
         name: &'static str,
-        call: impl FnOnce(&mut Component, &mut Exchange) -> Result<Fmi2Res, CallError>,
+        call: impl FnOnce(&mut Component, &mut Exchange) -> Result<Returned, CallError>,
     ) -> Result<(), Failure> {
         let result = if self.timed {
             let started = Instant::now();
@@ -199,7 +190,8 @@ impl Master<'_> {
             return Ok(());
         }
         self.exchange.gather(c);
-        self.call(c, time, "fmi2SetReal", |component, x| {
+        let name = self.components[c].calls.set_real;
+        self.call(c, time, name, |component, x| {
             let r = x.ports[c].inputs.clone();
             component.set_real(&x.input_vrs[r.clone()], &x.inputs[r])
         })
@@ -211,7 +203,8 @@ impl Master<'_> {
         if range.is_empty() {
             return Ok(());
         }
-        self.call(c, time, "fmi2GetReal", |component, x| {
+        let name = self.components[c].calls.get_real;
+        self.call(c, time, name, |component, x| {
             component.get_real(&x.output_vrs[range.clone()], &mut x.outputs[range.clone()])
         })?;
         if self.exchange.outputs[range.clone()].iter().all(|v| v.is_finite()) {
@@ -223,7 +216,7 @@ impl Master<'_> {
                 "output '{}' is {}",
                 self.components[c].model.variables[k].name, self.exchange.outputs[slot]
             );
-            return Err(self.failure(c, "fmi2GetReal", time, what));
+            return Err(self.failure(c, self.components[c].calls.get_real, time, what));
         }
         Ok(())
     }
@@ -233,7 +226,8 @@ impl Master<'_> {
         if range.is_empty() {
             return Ok(());
         }
-        self.call(c, time, "fmi2GetReal", |component, x| {
+        let name = self.components[c].calls.get_real;
+        self.call(c, time, name, |component, x| {
             component.get_real(&x.extra_vrs[range.clone()], &mut x.extras[range.clone()])
         })
     }
@@ -313,9 +307,8 @@ pub fn run(
         }
         let step = (|| -> Result<(), Failure> {
             for c in 0..count {
-                master.call(c, t, "fmi2DoStep", |component, _| {
-                    component.do_step(t, timing.step)
-                })?;
+                let name = master.components[c].calls.do_step;
+                master.call(c, t, name, |component, _| component.do_step(t, timing.step))?;
             }
             for c in 0..count {
                 master.get_outputs(c, t + timing.step, |p| p.after_step.clone())?;

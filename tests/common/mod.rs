@@ -10,7 +10,10 @@ pub mod fuzz_settings;
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 use robofmu::Robot;
-use std::path::PathBuf;
+use robofmu::design::{ExportPlan, ExportRequest, RobotSource};
+use robofmu::kinematics::TaskSpace;
+use robofmu::package::{FmiVersion, linux_library};
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 pub fn repo_path(relative: &str) -> String {
@@ -124,4 +127,35 @@ pub fn relative_error<'a>(
         .map(|(x, y)| (x - y).abs())
         .fold(0.0, f64::max)
         / scale
+}
+
+/// Exports the closed loop of `urdf` (a path in the repository; None: the embedded PUMA
+/// 560) for `task` with the defaults into `out`, as `versions`; returns the export's name.
+pub fn export_closed_loop(
+    urdf: Option<&str>,
+    task: TaskSpace,
+    library: &Path,
+    out: &Path,
+    versions: &[FmiVersion],
+) -> String {
+    let source = RobotSource {
+        urdf: urdf.map(|u| Path::new(env!("CARGO_MANIFEST_DIR")).join(u)),
+        ..RobotSource::default()
+    };
+    let loaded = source.load().unwrap();
+    let request = ExportRequest {
+        task,
+        name: None,
+        q0: None,
+        design: None,
+        step: 1e-3,
+        stop: None,
+        table: None,
+    };
+    let plan = ExportPlan::new(&loaded, &request).unwrap();
+    let library = linux_library(Some(library)).unwrap();
+    plan.closed_loop(&loaded, false, versions)
+        .write(&[library], out)
+        .unwrap();
+    plan.name
 }
