@@ -24,9 +24,10 @@ fn run(system: &Path) -> Recorder {
     run_with(system, &[])
 }
 
-/// The record of every step of `system` with `settings` (`COMPONENT.VARIABLE=VALUE`).
-fn run_with(system: &Path, settings: &[String]) -> Recorder {
-    let request = Request {
+/// A Gauss-Seidel run of `system` to STOP with `settings` (`COMPONENT.VARIABLE=VALUE`),
+/// recording every step.
+fn request<'a>(system: &'a Path, settings: &'a [String]) -> Request<'a> {
+    Request {
         system,
         scheme: Scheme::GaussSeidel,
         step: None,
@@ -36,8 +37,12 @@ fn run_with(system: &Path, settings: &[String]) -> Recorder {
         record_every: Some(1),
         settle: None,
         strict: false,
-    };
-    let report = simulate(&request, &mut Silent).unwrap();
+    }
+}
+
+/// The record of every step of `system` with `settings`.
+fn run_with(system: &Path, settings: &[String]) -> Recorder {
+    let report = simulate(&request(system, settings), &mut Silent).unwrap();
     assert!(
         report.failure.is_none(),
         "{}: {:?}",

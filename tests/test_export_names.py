@@ -1,6 +1,7 @@
 """`robofmu export` names: the default name carries the task, a different export under the same name
-is refused without --force, --name must be a C identifier, and a default tip that puts a gripper
-joint on the chain is reported with the flange to choose instead."""
+is refused without --force (in either FMI version), --fmi chooses the versions written, --name must be
+a C identifier, and a default tip that puts a gripper joint on the chain is reported with the flange
+to choose instead."""
 
 import subprocess
 
@@ -31,6 +32,34 @@ def test_the_task_is_in_the_default_name_and_another_export_is_not_overwritten(r
     forced = export(robofmu, tmp_path, "--task", "planar-xz", "--q0", "0.2,-1.5", "--force")
     assert forced.returncode == 0, forced.stderr
     assert (tmp_path / "cicese_2dof_planar_xz_Rmrc.fmu").read_bytes() != before["cicese_2dof_planar_xz_Rmrc.fmu"]
+
+
+UNITS = ["Rmrc", "PiDrive", "Manipulator", "DrivenManipulator", "Trajectory"]
+SYSTEMS = ["System", "DrivenSystem"]
+
+
+def files_of(version, name="cicese_2dof_planar_xz"):
+    suffix = {"2": "", "3": "_fmi3"}[version]
+    return {f"{name}_{unit}{suffix}.fmu" for unit in UNITS} | {f"{name}_{system}{suffix}.ssp" for system in SYSTEMS}
+
+
+def test_fmi_chooses_the_versions_written_side_by_side(robofmu, tmp_path):
+    for fmi, versions in [("2", ["2"]), ("3", ["3"]), ("both", ["2", "3"]), (None, ["2", "3"])]:
+        out = tmp_path / (fmi or "default")
+        written = export(robofmu, out, "--task", "planar-xz", *(["--fmi", fmi] if fmi else []))
+        assert written.returncode == 0, written.stderr
+        expected = set().union(*(files_of(v) for v in versions))
+        assert {p.name for p in out.iterdir()} == expected, fmi
+    bad = export(robofmu, tmp_path / "bad", "--fmi", "4")
+    assert bad.returncode == 2 and "'4'" in bad.stderr and "both" in bad.stderr, bad.stderr
+
+
+def test_another_export_is_not_written_over_an_fmi3_unit(robofmu, tmp_path):
+    assert export(robofmu, tmp_path, "--task", "planar-xz", "--fmi", "3").returncode == 0
+    other = export(robofmu, tmp_path, "--task", "planar-xz", "--q0", "0.2,-1.5")
+    assert other.returncode == 1
+    assert "cicese_2dof_planar_xz_Rmrc_fmi3.fmu exists and holds another export" in other.stderr, other.stderr
+    assert {p.name for p in tmp_path.iterdir()} == files_of("3"), "a refused export wrote something"
 
 
 def test_a_name_that_is_no_c_identifier_is_refused_with_one_that_is(robofmu, tmp_path):
