@@ -1,6 +1,7 @@
 """Shared fixtures: the release binary, an `inspect` runner, and robot directories."""
 
 import json
+import os
 import re
 import subprocess
 import zipfile
@@ -18,6 +19,7 @@ from robofmu_scripts.fmpy_master import logger_callbacks
 ERD_ROBOTS_DIR = Path(
     distribution("example-robot-data").locate_file("cmeel.prefix/share/example-robot-data/robots")
 )
+IMPORTERS_DIR = REPO_ROOT / "target" / "third_party" / "bin"
 
 
 def format_vector(values):
@@ -30,7 +32,9 @@ def checked_run(args, allowed=(0,), env=None):
     args = [str(arg) for arg in args]
     result = subprocess.run(args, capture_output=True, text=True, env=env)
     if result.returncode not in allowed:
-        raise AssertionError(f"`{' '.join(args)}` exited with {result.returncode}:\n{result.stderr}")
+        # Third-party tools (fmusim) print the FMU's log messages on stdout.
+        stdout = f"\nstdout:\n{result.stdout}" if result.stdout else ""
+        raise AssertionError(f"`{' '.join(args)}` exited with {result.returncode}:\n{result.stderr}{stdout}")
     return result
 
 
@@ -106,6 +110,17 @@ def robots_dir():
 
 
 @pytest.fixture(scope="session")
+def importers():
+    """{"fmusim": path, "fmuCheck": path}: the third-party importers `scripts/setup importers` builds
+    from third_party/ (Reference-FMUs' fmusim, FMI 1/2/3; the FMU Compliance Checker, FMI 1/2)."""
+    paths = {"fmusim": IMPORTERS_DIR / "fmusim", "fmuCheck": IMPORTERS_DIR / "fmuCheck.linux64"}
+    missing = [str(path) for path in paths.values() if not os.access(path, os.X_OK)]
+    if missing:
+        pytest.fail(f"{', '.join(missing)} not built: run `scripts/setup importers`", pytrace=False)
+    return paths
+
+
+@pytest.fixture(scope="session")
 def erd_robots_dir():
     assert ERD_ROBOTS_DIR.is_dir(), f"example-robot-data robots not found at {ERD_ROBOTS_DIR}"
     return ERD_ROBOTS_DIR
@@ -134,13 +149,16 @@ def robot_urdf(robot):
 
 
 class Export:
-    """What one `robofmu export` wrote: {kind: .fmu path} and {System|DrivenSystem: .ssp path}."""
+    """What one `robofmu export` wrote: {kind: .fmu path} (FMI 2.0), {kind: _fmi3.fmu path} (FMI 3.0)
+    and {System|DrivenSystem: .ssp path}."""
 
     def __init__(self, out_dir, name):
         self.dir, self.name = Path(out_dir), name
         self.fmus = {kind: self.dir / f"{name}_{kind}.fmu" for kind in FMU_KINDS}
+        self.fmi3_fmus = {kind: self.dir / f"{name}_{kind}_fmi3.fmu" for kind in FMU_KINDS}
         self.systems = {kind: self.dir / f"{name}_{kind}.ssp" for kind in SYSTEM_KINDS}
-        missing = [p.name for p in [*self.fmus.values(), *self.systems.values()] if not p.is_file()]
+        written = [*self.fmus.values(), *self.fmi3_fmus.values(), *self.systems.values()]
+        missing = [p.name for p in written if not p.is_file()]
         if missing:
             raise AssertionError(f"robofmu export did not write {missing}; wrote {sorted(p.name for p in self.dir.iterdir())}")
 
