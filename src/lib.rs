@@ -19,6 +19,7 @@ pub mod master;
 pub mod model;
 pub mod package;
 pub mod progress;
+pub mod replay;
 mod serde_float;
 pub mod spatial;
 pub mod ssp;

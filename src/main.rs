@@ -29,6 +29,7 @@ enum Command {
     Tune(cli::tune::TuneArgs),
     Certificate(cli::certificate::CertificateArgs),
     Simulate(cli::simulate::SimulateArgs),
+    Animate(cli::animate::AnimateArgs),
 }
 
 fn main() -> ExitCode {
@@ -84,5 +85,6 @@ fn run(command: Command) -> ExitCode {
         Command::Tune(args) => cli::tune::run(&args),
         Command::Certificate(args) => cli::certificate::run(&args),
         Command::Simulate(args) => cli::simulate::run(&args),
+        Command::Animate(args) => cli::animate::run(&args),
     }
 }

@@ -35,6 +35,7 @@ fn request<'a>(system: &'a Path, settings: &'a [String]) -> Request<'a> {
         design: None,
         settings,
         record_every: Some(1),
+        record_interval: None,
         settle: None,
         strict: false,
     }

@@ -99,6 +99,8 @@ fn the_shipped_systems_run_as_recorded() {
                 design: None,
                 settings: &[],
                 record_every: None,
+                // A replay's recording, which must add no allocation to the loop.
+                record_interval: Some(1.0 / 60.0),
                 settle: None,
                 strict: false,
             };

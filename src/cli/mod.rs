@@ -1,5 +1,6 @@
 //! Subcommands and what they share: loading the robot, reading vectors, failing.
 
+pub mod animate;
 pub mod bounds;
 pub mod certificate;
 pub mod export;

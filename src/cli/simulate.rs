@@ -1,10 +1,12 @@
 //! `robofmu simulate`: runs an SSP system of FMI 2.0 and 3.0 Co-Simulation FMUs.
 
+use super::animate::write_page;
 use super::progress_bar::with_progress;
 use super::{USAGE_ERROR, fail};
 use robofmu::design::read_design;
 use robofmu::master::{Extremes, Report, Request, Scheme, SimulateError, plot, simulate};
-use std::path::PathBuf;
+use robofmu::replay::{FRAME_RATE, ReplayRequest, RunTable, replay, robot_of_run};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// Run a system (an .ssp, a folder with SystemStructure.ssd, or the .ssd) of FMI 2.0
@@ -52,6 +54,14 @@ pub struct SimulateArgs {
     /// guarantee's sigma and c when a design is bound) as PNG.
     #[arg(long, value_name = "FILE.png")]
     plot: Option<PathBuf>,
+    /// Write a 3D replay of the run as one HTML page that opens offline in any browser
+    /// (see `robofmu animate --help`): the robot and task from the plant's resources
+    /// (a robofmu system's), one point about every 1/60 s recorded.
+    #[arg(long, value_name = "RUN.html")]
+    animate: Option<PathBuf>,
+    /// A folder to find the replay's meshes in (see `robofmu animate --help`; repeatable).
+    #[arg(long, value_name = "DIR", requires = "animate")]
+    mesh_path: Vec<PathBuf>,
     /// Record one communication point in N for --csv and --plot.
     #[arg(long, value_name = "N", default_value_t = 1)]
     record_every: usize,
@@ -90,6 +100,7 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
         design: design.as_ref(),
         settings: &args.set,
         record_every: (args.csv.is_some() || args.plot.is_some()).then_some(args.record_every),
+        record_interval: args.animate.is_some().then_some(1.0 / FRAME_RATE),
         settle: args.settle,
         strict: args.strict,
     };
@@ -140,6 +151,11 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
             "robofmu: warning: --plot needs the system's closed-loop annotation (robofmu's systems have one); no plot written"
         );
     }
+    if let Some(out) = &args.animate
+        && animate(&report, out, &args.mesh_path) != ExitCode::SUCCESS
+    {
+        failed = true;
+    }
     if args.json {
         let mut json = report.to_json();
         if let Some(figure) = &figure {
@@ -156,6 +172,42 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
         ExitCode::from(1)
     } else {
         ExitCode::SUCCESS
+    }
+}
+
+/// Writes the replay of `report`'s run.
+fn animate(report: &Report, out: &Path, mesh_folders: &[PathBuf]) -> ExitCode {
+    let (Some(recorder), Some(resources)) = (&report.recorder, &report.robot) else {
+        eprintln!(
+            "robofmu: error: --animate needs a robofmu plant in the system (its resources name the robot); no replay written"
+        );
+        return ExitCode::from(1);
+    };
+    let (robot, task) = match robot_of_run(resources) {
+        Ok(found) => found,
+        Err(message) => return fail(message, 1),
+    };
+    let table = RunTable {
+        columns: recorder.columns.clone(),
+        values: recorder.values.clone(),
+    };
+    let request = ReplayRequest {
+        title: format!(
+            "{} ({}, h = {} s)",
+            report.system,
+            report.scheme.name(),
+            report.step
+        ),
+        robot: &robot,
+        urdf_text: &resources.urdf,
+        urdf_folder: None,
+        mesh_folders,
+        task: Some(task),
+        q_columns: None,
+    };
+    match replay(&table, &request) {
+        Ok(replay) => write_page(&replay, out),
+        Err(message) => fail(message, 1),
     }
 }
 

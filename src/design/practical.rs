@@ -261,6 +261,7 @@ impl Practical {
             design: None,
             settings: &[],
             record_every: None,
+            record_interval: None,
             settle: None,
             strict: false,
         };

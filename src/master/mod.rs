@@ -33,7 +33,7 @@ pub use run::{Failure, Scheme, Statistics};
 pub use summary::Rates;
 pub use tracking::{Extremes, Tracking};
 
-use crate::contract::DesignFile;
+use crate::contract::{DesignFile, SETTINGS_FILE, URDF_FILE};
 use crate::progress::Progress;
 use crate::ssp::{ClosedLoop, Role};
 use component::Component;
@@ -51,8 +51,11 @@ pub struct Request<'a> {
     pub design: Option<&'a DesignFile>,
     /// `COMPONENT.VARIABLE=VALUE` settings.
     pub settings: &'a [String],
-    /// Record one point in this many (None: no record).
+    /// Record one point in this many (None: no record, unless `record_interval`).
     pub record_every: Option<usize>,
+    /// Without `record_every`: record a point at least every this many seconds of
+    /// simulated time (one in ceil(interval / step)), e.g. the frames of a replay.
+    pub record_interval: Option<f64>,
     /// The time from which the settled metrics are taken (None: the last quarter).
     pub settle: Option<f64>,
     /// Refuse to run drive gains past the separate pair's step limit (else a warning).
@@ -78,6 +81,15 @@ pub struct Report {
     pub guarantee_set_aside: bool,
     /// What the user should know about the values the run started with.
     pub warnings: Vec<String>,
+    /// The robot of a robofmu plant (the component with the joint positions), as its
+    /// resources hold it: for a replay of the run.
+    pub robot: Option<RobotResources>,
+}
+
+/// A robofmu FMU's `resources/export.json` and `resources/robot.urdf`, as text.
+pub struct RobotResources {
+    pub settings: String,
+    pub urdf: String,
 }
 
 /// Whether a `COMPONENT.VARIABLE=VALUE` setting changes what a guarantee was made for:
@@ -259,7 +271,12 @@ pub fn simulate(request: &Request, progress: &mut dyn Progress) -> Result<Report
         )?,
         None => None,
     };
-    let mut recorder = match request.record_every {
+    let every = request.record_every.or_else(|| {
+        request
+            .record_interval
+            .map(|dt| ((dt / step - 1e-9).ceil() as usize).max(1))
+    });
+    let mut recorder = match every {
         Some(every) => Some(Recorder::new(components, &exchange, steps + 1, every)?),
         None => None,
     };
@@ -272,6 +289,7 @@ pub fn simulate(request: &Request, progress: &mut dyn Progress) -> Result<Report
         }
         _ => None,
     };
+    let robot = robot_resources(closed_loop, components);
     let timing = run::Timing { start, step, steps };
     let mut observe = |t: f64, x: &Exchange| {
         if let Some(tracking) = &mut tracking {
@@ -310,6 +328,19 @@ pub fn simulate(request: &Request, progress: &mut dyn Progress) -> Result<Report
         failure,
         guarantee_set_aside,
         warnings,
+        robot,
+    })
+}
+
+/// The resources of the component holding the closed loop's joint positions, when it
+/// is robofmu's.
+fn robot_resources(loop_: Option<&ClosedLoop>, components: &[Component]) -> Option<RobotResources> {
+    let signal = loop_?.signals.iter().find(|s| s.role == Role::JointPosition)?;
+    let component = components.iter().find(|c| c.name == signal.component)?;
+    let resources = component.directory.join("resources");
+    Some(RobotResources {
+        settings: std::fs::read_to_string(resources.join(SETTINGS_FILE)).ok()?,
+        urdf: std::fs::read_to_string(resources.join(URDF_FILE)).ok()?,
     })
 }
 
