@@ -4,9 +4,11 @@ fmpy checks the schema, names, causality/variability combinations, start values,
 and the set of ModelStructure outputs and initial unknowns; the tests here add what it
 does not: the variable table the specification names, the order and the dependencies of
 ModelStructure/Outputs, the units, distinct GUIDs, and the `robofmu validate` and
-`robofmu info` verbs.
+`robofmu info` verbs. `robofmu validate` passes every FMI 3.0 unit of the exports too, and
+names the element of each broken FMI 3.0 description, platform folder and library.
 """
 
+import re
 import subprocess
 import uuid
 import zipfile
@@ -208,6 +210,158 @@ def test_robofmu_validate_rejects_a_start_that_is_no_xs_double(exported_fmus, ro
     result = subprocess.run([robofmu, "validate", broken], capture_output=True, text=True)
     assert result.returncode != 0
     assert f'start="{start}"' in result.stdout + result.stderr
+
+
+# --- robofmu validate on FMI 3.0 ------------------------------------------------------
+
+
+def fmi3_path(path):
+    """The FMI 3.0 FMU the export writes beside the FMI 2.0 one."""
+    return path.with_name(f"{path.stem}_fmi3.fmu")
+
+
+def validate_output(robofmu, path):
+    """(exit code, stdout and stderr) of `robofmu validate path`."""
+    result = subprocess.run([robofmu, "validate", path], capture_output=True, text=True)
+    return result.returncode, result.stdout + result.stderr
+
+
+def replaced(*pairs):
+    """An edit of modelDescription.xml that replaces, for each (old, new) of `pairs`, the first `old`
+    (which must be there) by `new`."""
+
+    def edit(xml):
+        text = xml.decode()
+        for old, new in pairs:
+            assert old in text, f"{old!r} is not in the description"
+            text = text.replace(old, new, 1)
+        return text.encode()
+
+    return edit
+
+
+def moved(member, before):
+    """An edit that moves the line holding `member` to just before the line holding `before`."""
+
+    def edit(xml):
+        lines = xml.decode().splitlines(keepends=True)
+        line = next(line for line in lines if member in line)
+        lines.remove(line)
+        at = next(k for k, other in enumerate(lines) if before in other)
+        return "".join(lines[:at] + [line] + lines[at:]).encode()
+
+    return edit
+
+
+def renamed_folder(archive, target, old, new):
+    """Writes `archive` as `target` with binaries/`old`/ renamed binaries/`new`/; returns `target`."""
+    with zipfile.ZipFile(archive) as source, zipfile.ZipFile(target, "w") as out:
+        for item in source.infolist():
+            out.writestr(item.filename.replace(f"binaries/{old}/", f"binaries/{new}/"), source.read(item))
+    return target
+
+
+@pytest.mark.parametrize("fmu", FMUS, ids=FMU_IDS, indirect=True)
+def test_robofmu_validate_finds_no_problem_in_the_fmi3_unit(fmu, robofmu):
+    path = fmi3_path(fmu.path)
+    code, output = validate_output(robofmu, path)
+    assert code == 0, f"{path.name}: exit {code}\n{output}"
+    assert "binaries/x86_64-linux/" in output and "exports every fmi3 function" in output, output
+
+
+# The PUMA 560's pose Rmrc as FMI 3.0: time is 0, then q 1, xd 2, xd_dot 3, the outputs vd 4, x 5,
+# x_err 6, the parameters K 7 (the first), k0 8, q_rest 9, damping 10, the local near_singularity 11.
+BROKEN_FMI3 = {
+    "duplicate-value-reference": (
+        replaced(('name="xd" valueReference="2"', 'name="xd" valueReference="1"')),
+        "<Float64 name=\"xd\">: valueReference=\"1\" is also 'q's",
+    ),
+    "dimension-and-start-count": (
+        replaced(('<Dimension start="6" />', '<Dimension start="7" />')),
+        '<Float64 name="q">: 6 start values for an array whose <Dimension> elements give it 7 elements',
+    ),
+    "dimension-of-a-structural-parameter": (
+        replaced(('causality="independent" variability="continuous" />',
+                  'causality="independent" variability="continuous" />\n'
+                  '    <UInt64 name="n" valueReference="50" causality="structuralParameter" start="5" />'),
+                 ('<Dimension start="6" />', '<Dimension valueReference="50" />')),
+        '<Float64 name="q">: 6 start values for an array whose <Dimension> elements give it 5 elements',
+    ),
+    "output-missing-from-model-structure": (
+        replaced(('<Output valueReference="5" dependencies="1" />', "")),
+        'output <Float64 name="x"> has 0 <Output> elements in <ModelStructure>',
+    ),
+    "continuous-parameter": (
+        replaced(('causality="parameter" variability="tunable"', 'causality="parameter" variability="continuous"')),
+        '<Float64 name="K">: causality="parameter" with variability="continuous" is not allowed',
+    ),
+    "tunable-input": (
+        replaced(('causality="input" variability="continuous"', 'causality="input" variability="tunable"')),
+        '<Float64 name="q">: causality="input" with variability="tunable" is not allowed: a fixed or tunable input is'
+        ' a parameter',
+    ),
+    "calculated-output-with-a-start": (
+        replaced(('initial="calculated" unit="rad/s"', 'initial="calculated" unit="rad/s" start="0"')),
+        '<Float64 name="vd">: initial="calculated" takes no start value',
+    ),
+    "dependency-on-a-local": (
+        replaced(('<Output valueReference="4" dependencies="1 2 3" />',
+                  '<Output valueReference="4" dependencies="1 2 11" />')),
+        '<Output valueReference="4">: dependencies lists 11, <Boolean name="near_singularity"> (causality="local")',
+    ),
+    "dependencies-kind-count": (
+        replaced(('dependencies="1 2 3"', 'dependencies="1 2 3" dependenciesKind="dependent"')),
+        '<Output valueReference="4">: dependenciesKind has 1 entries, dependencies 3',
+    ),
+    "undeclared-unit": (
+        replaced(('unit="1/s"', 'unit="1/min"')),
+        '<Float64 name="K">: unit="1/min" is not declared in <UnitDefinitions>',
+    ),
+    "element-order": (
+        moved("<DefaultExperiment", "<UnitDefinitions>"),
+        "<UnitDefinitions> comes after <DefaultExperiment> in <fmiModelDescription>",
+    ),
+    "instantiation-token": (
+        lambda xml: re.sub(rb'instantiationToken="[^"]*"', b'instantiationToken="{0}"', xml),
+        '<fmiModelDescription instantiationToken="{0}">: the instantiationToken of a robofmu FMU is the GUID'
+        " resources/export.json records",
+    ),
+    "fmi-version": (
+        replaced(('fmiVersion="3.0"', 'fmiVersion="3.1"')),
+        '<fmiModelDescription fmiVersion="3.1">: robofmu validate checks FMI 2.0 (fmiVersion="2.0") and FMI 3.0',
+    ),
+}
+
+
+@pytest.mark.parametrize("broken", BROKEN_FMI3, ids=list(BROKEN_FMI3))
+def test_robofmu_validate_names_what_breaks_an_fmi3_description(exported_fmus, robofmu, tmp_path, broken):
+    edit, message = BROKEN_FMI3[broken]
+    original = fmi3_path(exported_fmus("puma560", "pose")["Rmrc"])
+    code, output = validate_output(robofmu, rewritten(original, tmp_path / original.name, "modelDescription.xml", edit))
+    assert code != 0 and message in output, output
+
+
+def test_robofmu_validate_names_a_platform_folder_of_the_other_fmi_version(exported_fmus, robofmu, tmp_path):
+    fmu2 = exported_fmus("puma560", "pose")["Rmrc"]
+    for original, folder, wrong, versions in ((fmi3_path(fmu2), "x86_64-linux", "linux64", ("FMI 2.0", "FMI 3.0")),
+                                              (fmu2, "linux64", "x86_64-linux", ("FMI 3.0", "FMI 2.0"))):
+        code, output = validate_output(robofmu, renamed_folder(original, tmp_path / original.name, folder, wrong))
+        assert code != 0, output
+        assert (f"binaries/{wrong}/ is an {versions[0]} platform folder; an {versions[1]} FMU keeps that platform's"
+                f" library in binaries/{folder}/") in output, output
+
+
+def test_robofmu_validate_names_an_fmi3_function_the_library_lacks(exported_fmus, robofmu, tmp_path):
+    """fmi3DoStep's dynamic symbol renamed in place: the same length keeps the ELF readable."""
+    original = fmi3_path(exported_fmus("puma560", "pose")["Rmrc"])
+
+    def without_do_step(library):
+        assert b"\0fmi3DoStep\0" in library
+        return library.replace(b"\0fmi3DoStep\0", b"\0fmi3DoStop\0")
+
+    library = "binaries/x86_64-linux/puma560_Rmrc.so"
+    code, output = validate_output(robofmu, rewritten(original, tmp_path / original.name, library, without_do_step))
+    assert code != 0 and f"{library} does not export fmi3DoStep" in output, output
 
 
 # --- the archive and the CoSimulation element -----------------------------------------

@@ -111,7 +111,7 @@ def test_a_binary_that_is_not_a_library_of_its_platform_is_refused(robofmu, ming
         in refused.stderr, refused.stderr
     refused = export(robofmu, tmp_path / "c", "--binary", f"darwin64={stand_in_dll(tmp_path)}")
     assert refused.returncode == 1 and "a PE (Windows) file in binaries/darwin64/" in refused.stderr, refused.stderr
-    for given, message in ((f"beos={elf}", "unknown platform 'beos'; FMI 2.0's are linux64, win64, darwin64"),
+    for given, message in ((f"beos={elf}", "unknown platform 'beos'; export takes linux64, win64, darwin64"),
                            (str(elf), "expected PLATFORM=FILE")):
         refused = export(robofmu, tmp_path / "d", "--binary", given)
         assert refused.returncode == 2 and message in refused.stderr, refused.stderr

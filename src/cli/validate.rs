@@ -1,13 +1,16 @@
-//! `robofmu validate`: structural checks of an FMU.
+//! `robofmu validate`: structural checks of an FMI 2.0 or FMI 3.0 FMU.
 
-use robofmu::package::{Validation, validate};
+use robofmu::package::{FmiVersion, Validation, validate};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-/// Check an FMU's archive layout and modelDescription.xml against the FMI 2.0 rules
-/// (and, for robofmu FMUs, against its resources), and each platform binary (linux64 ELF,
-/// win64 PE, darwin64 Mach-O): its format, the fmi2 functions it exports and, for
-/// Linux, the newest glibc it needs. Exit code = number of problems.
+/// Check an FMI 2.0 or FMI 3.0 FMU (its root's fmiVersion tells which): the archive
+/// layout and modelDescription.xml against that version's rules (and, for robofmu FMUs,
+/// against its resources), and each platform binary (an ELF, PE or Mach-O of its
+/// folder's platform: linux64, win64, darwin64, ... in FMI 2.0, x86_64-linux,
+/// x86_64-windows, aarch64-darwin, ... in FMI 3.0): its format, the functions it
+/// exports (the 34 fmi2 Co-Simulation ones; all 75 of fmi3Functions.h) and, for Linux,
+/// the newest glibc it needs. Exit code = number of problems.
 #[derive(clap::Args, Debug)]
 pub struct ValidateArgs {
     /// The .fmu file.
@@ -15,7 +18,11 @@ pub struct ValidateArgs {
 }
 
 pub fn run(args: &ValidateArgs) -> ExitCode {
-    let Validation { problems, binaries } = validate(&args.fmu);
+    let Validation {
+        version,
+        problems,
+        binaries,
+    } = validate(&args.fmu);
     for (library, binary) in &binaries {
         let glibc = match &binary.glibc {
             Some(version) => format!(
@@ -25,10 +32,14 @@ pub fn run(args: &ValidateArgs) -> ExitCode {
             None if binary.format.starts_with("ELF") => ", needs no versioned glibc symbol".into(),
             None => String::new(),
         };
+        let functions = match version {
+            Some(FmiVersion::Fmi3) => "fmi3",
+            _ => "fmi2 Co-Simulation",
+        };
         let exports = if binary.missing.is_empty() {
-            "every fmi2 Co-Simulation function"
+            format!("every {functions} function")
         } else {
-            "not every fmi2 function"
+            format!("not every {functions} function")
         };
         println!(
             "{}: {library}: {}, exports {exports}{glibc}",

@@ -2,7 +2,8 @@
 //! another platform folder, each checked before it goes into an FMU.
 
 use super::archive::PlatformLibrary;
-use super::platform_binary::{PLATFORMS, read_platform_binary};
+use super::fmi_version::FmiVersion;
+use super::platform_binary::{Arch, PLATFORMS, read_platform_binary};
 use std::path::Path;
 
 /// The bytes of the robofmu shared library every FMU carries: `library`, or
@@ -34,26 +35,32 @@ pub fn linux_library(library: Option<&Path>) -> Result<PlatformLibrary, String> 
 /// Why a library for another platform is refused.
 #[derive(Clone, Debug, PartialEq)]
 pub enum LibraryError {
-    /// The platform is not one of FMI 2.0's.
+    /// The platform is not one export takes.
     UnknownPlatform(String),
     /// The file cannot be read, or is not an x86-64 library of that platform exporting
     /// every fmi2 Co-Simulation function.
     Unusable(String),
 }
 
-/// The library `file` for the FMI platform folder `platform` (linux64, win64, darwin64).
+/// The library `file` for the FMI 2.0 platform folder `platform` (linux64, win64,
+/// darwin64: the 64-bit x86 platforms robofmu is built for).
 pub fn platform_library(platform: &str, file: &Path) -> Result<PlatformLibrary, LibraryError> {
-    let &(platform, extension) = PLATFORMS.iter().find(|(p, _)| *p == platform).ok_or_else(|| {
-        let names: Vec<&str> = PLATFORMS.iter().map(|(p, _)| *p).collect();
+    let taken: Vec<(&'static str, &'static str)> = PLATFORMS
+        .iter()
+        .filter(|p| p.arch == Arch::X86_64)
+        .filter_map(|p| Some((p.fmi2?, p.extension())))
+        .collect();
+    let &(platform, extension) = taken.iter().find(|(p, _)| *p == platform).ok_or_else(|| {
+        let names: Vec<&str> = taken.iter().map(|(p, _)| *p).collect();
         LibraryError::UnknownPlatform(format!(
-            "unknown platform '{platform}'; FMI 2.0's are {}",
+            "unknown platform '{platform}'; export takes {}",
             names.join(", ")
         ))
     })?;
     let shown = file.display();
     let bytes =
         std::fs::read(file).map_err(|e| LibraryError::Unusable(format!("cannot read {shown}: {e}")))?;
-    let binary = read_platform_binary(platform, &bytes)
+    let binary = read_platform_binary(FmiVersion::Fmi2, platform, &bytes)
         .map_err(|e| LibraryError::Unusable(format!("{shown} is {e}")))?;
     if !binary.missing.is_empty() {
         return Err(LibraryError::Unusable(format!(

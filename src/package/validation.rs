@@ -1,31 +1,26 @@
-//! Structural checks of an FMI 2.0 Co-Simulation FMU (`robofmu validate`): the
-//! archive layout, modelDescription.xml against the standard's rules, and, for FMUs
-//! robofmu exported, that the description is what the resources regenerate.
+//! Structural checks of an FMI 2.0 or 3.0 Co-Simulation FMU (`robofmu validate`): the
+//! archive's platform folders and libraries, modelDescription.xml against the rules of
+//! the version its root names, and, for FMUs robofmu exported, that the description is
+//! what the resources regenerate.
 
+use super::fmi_version::FmiVersion;
 use super::fmu_reader::FmuArchive;
-use super::platform_binary::{PLATFORMS, PlatformBinary, read_platform_binary};
-use crate::contract::{SETTINGS_FILE, URDF_FILE};
+use super::platform_binary::{Arch, PLATFORMS, Platform, PlatformBinary, read_platform_binary};
+use super::validation_fmi2::check_description_fmi2;
+use super::validation_fmi3::check_description_fmi3;
+use crate::contract::{ExportSettings, SETTINGS_FILE, URDF_FILE};
 use crate::fmus::load;
 use crate::xml_tree::Element;
-use std::collections::HashSet;
+use std::collections::BTreeSet;
 use std::path::Path;
 
-/// Child elements of fmiModelDescription in the order the XSD requires.
-const ELEMENT_ORDER: [&str; 8] = [
-    "ModelExchange",
-    "CoSimulation",
-    "UnitDefinitions",
-    "TypeDefinitions",
-    "LogCategories",
-    "DefaultExperiment",
-    "VendorAnnotations",
-    "ModelVariables",
-];
-
-/// What `validate` found: every problem, each naming the element at fault (none when the
-/// FMU is sound), and what each platform binary is.
+/// What `validate` found: the FMI version the description names, every problem, each
+/// naming the element at fault (none when the FMU is sound), and what each platform
+/// binary is.
 #[derive(Debug, Default)]
 pub struct Validation {
+    /// None when the archive or its root element tells no FMI version robofmu checks.
+    pub version: Option<FmiVersion>,
     pub problems: Vec<String>,
     /// (archive path, what it is) of every binaries/<platform>/<modelIdentifier> library.
     pub binaries: Vec<(String, PlatformBinary)>,
@@ -34,7 +29,7 @@ pub struct Validation {
 pub fn validate(path: &Path) -> Validation {
     let failed = |e| Validation {
         problems: vec![e],
-        binaries: Vec::new(),
+        ..Validation::default()
     };
     let archive = match FmuArchive::open(path) {
         Ok(archive) => archive,
@@ -44,254 +39,161 @@ pub fn validate(path: &Path) -> Validation {
         Ok(root) => root,
         Err(e) => return failed(e),
     };
-    let mut validation = Validation::default();
-    check_description(&root, &mut validation.problems);
-    check_archive(&archive, &root, &mut validation);
-    validation
-}
-
-fn check_description(root: &Element, problems: &mut Vec<String>) {
-    let mut report = |p: String| problems.push(p);
     if root.name != "fmiModelDescription" {
-        report(format!(
+        return failed(format!(
             "the root element is <{}>, not <fmiModelDescription>",
             root.name
         ));
-        return;
     }
-    if root.attribute("fmiVersion") != Some("2.0") {
-        report(format!(
-            "fmiVersion is {:?}, not \"2.0\"",
-            root.attribute("fmiVersion")
-        ));
-    }
-    for attribute in ["modelName", "guid"] {
-        if root.attribute(attribute).is_none_or(str::is_empty) {
-            report(format!("fmiModelDescription has no {attribute}"));
-        }
-    }
-    let order: Vec<usize> = root
-        .children
-        .iter()
-        .map(|c| match ELEMENT_ORDER.iter().position(|n| *n == c.name) {
-            Some(k) => k,
-            None if c.name == "ModelStructure" => ELEMENT_ORDER.len(),
-            None => {
-                report(format!("unknown element <{}> in fmiModelDescription", c.name));
-                usize::MAX
-            }
-        })
-        .collect();
-    if order.windows(2).any(|w| w[0] >= w[1] && w[0] != usize::MAX) {
-        report("the elements of fmiModelDescription are not in the XSD order (or repeat)".into());
-    }
-    match root.child("CoSimulation") {
-        Some(cs) if cs.attribute("modelIdentifier").is_some_and(|id| !id.is_empty()) => {}
-        _ => report("there is no <CoSimulation modelIdentifier=...>".into()),
-    }
-
-    let declared_units: HashSet<&str> = root
-        .child("UnitDefinitions")
-        .map(|u| {
-            u.children_named("Unit")
-                .filter_map(|u| u.attribute("name"))
-                .collect()
-        })
-        .unwrap_or_default();
-    let Some(variables) = root.child("ModelVariables") else {
-        report("there is no <ModelVariables>".into());
-        return;
-    };
-    let variables: Vec<&Element> = variables.children_named("ScalarVariable").collect();
-    let mut names = HashSet::new();
-    let mut references = HashSet::new();
-    let mut outputs = Vec::new();
-    for (k, v) in variables.iter().enumerate() {
-        let name = v.attribute("name").unwrap_or("");
-        let at = format!("variable {} '{name}'", k + 1);
-        if !names.insert(name) {
-            report(format!("{at}: the name is used twice"));
-        }
-        let Some(value) = v.children.first() else {
-            report(format!(
-                "{at}: has no type element (Real, Integer, Boolean, String)"
-            ));
-            continue;
-        };
-        if !references.insert((value.name.clone(), v.attribute("valueReference"))) {
-            report(format!(
-                "{at}: {} value reference {:?} is used twice",
-                value.name,
-                v.attribute("valueReference")
+    let version = match root.attribute("fmiVersion") {
+        Some("2.0") => FmiVersion::Fmi2,
+        Some("3.0") => FmiVersion::Fmi3,
+        other => {
+            let given = other.map_or("<fmiModelDescription> has no fmiVersion".into(), |v| {
+                format!("<fmiModelDescription fmiVersion=\"{v}\">")
+            });
+            return failed(format!(
+                "{given}: robofmu validate checks FMI 2.0 (fmiVersion=\"2.0\") and FMI 3.0 (fmiVersion=\"3.0\")"
             ));
         }
-        let causality = v.attribute("causality").unwrap_or("local");
-        let variability = v.attribute("variability").unwrap_or("continuous");
-        let initial = v.attribute("initial");
-        let has_start = value.attribute("start").is_some();
-        match causality {
-            "input" if !has_start => report(format!("{at}: an input needs a start value")),
-            "input" if initial.is_some() => report(format!("{at}: an input has no initial attribute")),
-            "parameter" if !matches!(variability, "fixed" | "tunable") => report(format!(
-                "{at}: a parameter is fixed or tunable, not {variability}"
-            )),
-            "parameter" if !has_start || initial.is_some_and(|i| i != "exact") => report(format!(
-                "{at}: a parameter needs initial=\"exact\" and a start value"
-            )),
-            "output" | "local" if initial == Some("calculated") && has_start => report(format!(
-                "{at}: a calculated {causality} must not have a start value"
-            )),
-            "output" => outputs.push(k + 1),
-            _ => {}
-        }
-        if let Some(start) = value.attribute("start")
-            && let Some(problem) = start_problem(&value.name, start)
-        {
-            report(format!("{at}: start=\"{start}\" {problem}"));
-        }
-        if variability == "continuous" && value.name != "Real" {
-            report(format!("{at}: only Real variables can be continuous"));
-        }
-        if let Some(unit) = value.attribute("unit")
-            && !declared_units.contains(unit)
-        {
-            report(format!(
-                "{at}: unit '{unit}' is not declared in <UnitDefinitions>"
-            ));
-        }
-    }
-
-    let Some(structure) = root.child("ModelStructure") else {
-        report("there is no <ModelStructure>".into());
-        return;
     };
-    let listed = |list: &str| -> Vec<&Element> {
-        structure
-            .child(list)
-            .map(|l| l.children_named("Unknown").collect())
-            .unwrap_or_default()
+    let mut validation = Validation {
+        version: Some(version),
+        ..Validation::default()
     };
-    let indices = |list: &str| -> Vec<usize> {
-        listed(list)
-            .iter()
-            .filter_map(|u| u.attribute("index")?.parse().ok())
-            .collect()
-    };
-    for list in ["Outputs", "InitialUnknowns"] {
-        if structure.child(list).is_some_and(|l| l.children.is_empty()) {
-            report(format!("<{list}> is empty; an empty list must be left out"));
-        }
+    match version {
+        FmiVersion::Fmi2 => check_description_fmi2(&root, &mut validation.problems),
+        FmiVersion::Fmi3 => check_description_fmi3(&root, &mut validation.problems),
     }
-    let output_indices = indices("Outputs");
-    if output_indices != outputs {
-        report(format!(
-            "ModelStructure/Outputs lists {output_indices:?}; the outputs are {outputs:?}"
-        ));
+    if let Some(id) = model_identifier(&root, &mut validation.problems) {
+        check_binaries(&archive, version, id, &mut validation);
+        check_resources(&archive, &root, version, &mut validation.problems);
     }
-    for unknown in listed("Outputs") {
-        for d in unknown.attribute("dependencies").unwrap_or("").split_whitespace() {
-            let input = d
-                .parse::<usize>()
-                .ok()
-                .and_then(|i| variables.get(i.wrapping_sub(1)));
-            if input.is_none_or(|v| v.attribute("causality") != Some("input")) {
-                report(format!(
-                    "output {:?} depends on {d}, which is not an input",
-                    unknown.attribute("index")
-                ));
-            }
-        }
-    }
-    let calculated: Vec<usize> = outputs
-        .iter()
-        .copied()
-        .filter(|&k| {
-            matches!(
-                variables[k - 1].attribute("initial"),
-                None | Some("calculated" | "approx")
-            )
-        })
-        .collect();
-    let initial = indices("InitialUnknowns");
-    if initial != calculated {
-        report(format!(
-            "ModelStructure/InitialUnknowns lists {initial:?}; the calculated and approximate outputs are {calculated:?}"
-        ));
-    }
+    validation
 }
 
-fn check_archive(archive: &FmuArchive, root: &Element, validation: &mut Validation) {
-    let Some(id) = root
+/// The CoSimulation element's modelIdentifier, which names the libraries. Both versions
+/// ask for a C identifier: a source FMU's functions are named after it.
+fn model_identifier<'a>(root: &'a Element, problems: &mut Vec<String>) -> Option<&'a str> {
+    let id = root
         .child("CoSimulation")
         .and_then(|cs| cs.attribute("modelIdentifier"))
-    else {
-        return;
+        .filter(|id| !id.is_empty());
+    let Some(id) = id else {
+        problems.push("there is no <CoSimulation modelIdentifier=...>".into());
+        return None;
     };
+    let mut chars = id.chars();
+    let c_identifier = chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_');
+    if !c_identifier {
+        problems.push(format!(
+            "<CoSimulation modelIdentifier=\"{id}\">: not a C identifier (ASCII letters, digits and _, not starting with a digit)"
+        ));
+    }
+    Some(id)
+}
+
+/// Each platform folder of `version` holds `<id>.<extension>`, a library of its platform
+/// exporting the version's functions; a folder named as the other version names it is a
+/// problem; any other folder is a vendor's own (FMI allows them) and not read.
+fn check_binaries(archive: &FmuArchive, version: FmiVersion, id: &str, validation: &mut Validation) {
     let problems = &mut validation.problems;
-    let libraries: Vec<String> = PLATFORMS
-        .iter()
-        .map(|(platform, extension)| format!("binaries/{platform}/{id}.{extension}"))
+    let folders: BTreeSet<&str> = archive
+        .files
+        .keys()
+        .filter_map(|name| Some(name.strip_prefix("binaries/")?.split_once('/')?.0))
         .collect();
-    for ((platform, _), library) in PLATFORMS.iter().zip(&libraries) {
-        let Some(bytes) = archive.files.get(library) else {
+    let mut platform_folders = 0;
+    for folder in folders {
+        let Some(platform) = Platform::of_folder(version, folder) else {
+            let other = FmiVersion::ALL
+                .into_iter()
+                .find(|v| *v != version)
+                .expect("two versions");
+            if let Some(platform) = Platform::of_folder(other, folder) {
+                let right = match platform.folder(version) {
+                    Some(right) => format!("keeps that platform's library in binaries/{right}/"),
+                    None => format!("has no folder for {} {}", platform.arch, platform.system),
+                };
+                problems.push(format!(
+                    "binaries/{folder}/ is an {other} platform folder; an {version} FMU {right}"
+                ));
+            }
             continue;
         };
-        match read_platform_binary(platform, bytes) {
+        platform_folders += 1;
+        let library = format!("binaries/{folder}/{id}.{}", platform.extension());
+        let Some(bytes) = archive.files.get(&library) else {
+            problems.push(format!(
+                "binaries/{folder}/ has no {id}.{}: a platform folder's library is named after the modelIdentifier",
+                platform.extension()
+            ));
+            continue;
+        };
+        match read_platform_binary(version, folder, bytes) {
             Ok(binary) => {
                 if !binary.missing.is_empty() {
                     problems.push(format!("{library} does not export {}", binary.missing.join(", ")));
                 }
-                validation.binaries.push((library.clone(), binary));
+                validation.binaries.push((library, binary));
             }
             Err(e) => problems.push(format!("{library}: {e}")),
         }
     }
-    if !libraries.iter().any(|l| archive.files.contains_key(l)) {
+    if platform_folders == 0 {
+        let examples: Vec<String> = PLATFORMS
+            .iter()
+            .filter(|p| p.arch == Arch::X86_64)
+            .filter_map(|p| Some(format!("binaries/{}/{id}.{}", p.folder(version)?, p.extension())))
+            .collect();
         problems.push(format!(
-            "the archive has no binary for modelIdentifier {id}: none of {}",
-            libraries.join(", ")
+            "the archive has no library for modelIdentifier {id} in any {version} platform folder (such as {})",
+            examples.join(", ")
         ));
     }
+}
+
+/// For FMUs robofmu exported (those with resources/export.json): the description's
+/// identity (FMI 2.0's guid, FMI 3.0's instantiationToken) is the GUID export.json
+/// records, and the resources regenerate this very description.
+fn check_resources(archive: &FmuArchive, root: &Element, version: FmiVersion, problems: &mut Vec<String>) {
     // FMUs from other tools carry no robofmu settings: nothing more to compare.
     let settings_name = format!("resources/{SETTINGS_FILE}");
     if !archive.files.contains_key(&settings_name) {
         return;
     }
-    let guid = root.attribute("guid").unwrap_or_default();
+    let identity = match version {
+        FmiVersion::Fmi2 => "guid",
+        FmiVersion::Fmi3 => "instantiationToken",
+    };
+    let token = root.attribute(identity).unwrap_or_default();
     let checked = archive.text(&settings_name).and_then(|settings| {
+        // A corrupt export.json is `load`'s to report.
+        if let Ok(recorded) = serde_json::from_str::<ExportSettings>(settings)
+            && recorded.guid != token
+        {
+            return Err(format!(
+                "<fmiModelDescription {identity}=\"{token}\">: the {identity} of a robofmu FMU is the GUID resources/{SETTINGS_FILE} records, {}",
+                recorded.guid
+            ));
+        }
         let urdf = archive.text(&format!("resources/{URDF_FILE}"))?;
-        load(settings, urdf, guid)
+        load(settings, urdf, token)
     });
     match checked {
-        Ok(loaded) if archive.text("modelDescription.xml").ok() == Some(loaded.description.xml.as_str()) => {}
-        Ok(_) => problems.push(format!(
-            "modelDescription.xml differs from the one robofmu {} generates from the resources",
-            env!("CARGO_PKG_VERSION")
-        )),
-        Err(e) => problems.push(e),
-    }
-}
-
-/// What is wrong with a start value's text for its type (None: nothing). Real starts
-/// are xs:double (infinities are INF and -INF, as the XSD spells them) and must be
-/// numbers; Integers are xs:int; Booleans true, false, 1 or 0.
-fn start_problem(type_name: &str, text: &str) -> Option<String> {
-    match type_name {
-        "Real" => {
-            let special = matches!(text, "INF" | "-INF" | "+INF");
-            let numeric = text
-                .chars()
-                .all(|c| c.is_ascii_digit() || matches!(c, '+' | '-' | '.' | 'e' | 'E'))
-                && text.parse::<f64>().is_ok();
-            match (special, numeric) {
-                (true, _) => None,
-                (false, true) if text.parse::<f64>().is_ok_and(f64::is_finite) => None,
-                _ if text == "NaN" => Some("is not a number a simulation can start from".into()),
-                _ => Some("is not an xs:double (numbers, INF or -INF)".into()),
+        Ok(loaded) => {
+            let regenerated = match version {
+                FmiVersion::Fmi2 => loaded.description.xml,
+                FmiVersion::Fmi3 => loaded.description.xml_fmi3,
+            };
+            if archive.text("modelDescription.xml").ok() != Some(regenerated.as_str()) {
+                problems.push(format!(
+                    "modelDescription.xml differs from the one robofmu {} generates from the resources",
+                    env!("CARGO_PKG_VERSION")
+                ));
             }
         }
-        "Integer" => text.parse::<i32>().is_err().then(|| "is not an xs:int".into()),
-        "Boolean" => (!matches!(text, "true" | "false" | "1" | "0")).then(|| "is not an xs:boolean".into()),
-        _ => None,
+        Err(e) => problems.push(e),
     }
 }
