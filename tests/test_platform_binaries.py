@@ -86,7 +86,12 @@ def test_the_portable_library_needs_glibc_2_17_at_most_and_runs_the_same_loop(ro
 
 def test_a_windows_dll_goes_into_every_fmu_and_validates(robofmu, mingw, tmp_path):
     dll = stand_in_dll(tmp_path)
-    done = export(robofmu, tmp_path / "fmus", "--binary", f"win64={dll}")
+    # The stand-in exports the fmi2 functions alone: FMI 3.0 units cannot carry it.
+    refused = export(robofmu, tmp_path / "both", "--binary", f"win64={dll}")
+    assert refused.returncode == 1 and "does not export fmi3GetVersion" in refused.stderr \
+        and "needed for the FMI 3.0 FMUs; --fmi chooses the versions" in refused.stderr, refused.stderr
+    assert not (tmp_path / "both").exists(), "a refused export wrote something"
+    done = export(robofmu, tmp_path / "fmus", "--binary", f"win64={dll}", "--fmi", "2")
     assert done.returncode == 0, done.stderr
     for unit in UNITS:
         fmu = tmp_path / "fmus" / f"puma560_{unit}.fmu"
@@ -102,7 +107,7 @@ def test_a_windows_dll_goes_into_every_fmu_and_validates(robofmu, mingw, tmp_pat
 
 def test_a_binary_that_is_not_a_library_of_its_platform_is_refused(robofmu, mingw, tmp_path):
     partial = stand_in_dll(tmp_path, leave_out=("fmi2DoStep", "fmi2GetReal"))
-    refused = export(robofmu, tmp_path / "a", "--binary", f"win64={partial}")
+    refused = export(robofmu, tmp_path / "a", "--binary", f"win64={partial}", "--fmi", "2")
     assert refused.returncode == 1
     assert "does not export fmi2GetReal, fmi2DoStep" in refused.stderr, refused.stderr
     elf = REPO_ROOT / "target" / "release" / "librobofmu.so"

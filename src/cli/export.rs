@@ -45,8 +45,9 @@ pub struct ExportArgs {
     name: Option<String>,
     /// A library built elsewhere for another platform folder of every FMU, e.g.
     /// win64=robofmu.dll, darwin64=librobofmu.dylib (linux64=FILE replaces --library);
-    /// checked to be an x86-64 library of that platform exporting every fmi2
-    /// Co-Simulation function (repeatable).
+    /// checked to be an x86-64 library of that platform exporting every function of the
+    /// versions --fmi writes (the 34 fmi2 Co-Simulation functions, the 75 of
+    /// fmi3Functions.h) (repeatable).
     #[arg(long, value_name = "PLATFORM=FILE")]
     binary: Vec<String>,
     /// Overwrite FMUs in --out that hold a different export under the same names (another
@@ -111,13 +112,13 @@ pub fn run(args: &ExportArgs) -> ExitCode {
         Ok(plan) => plan,
         Err(e) => return refuse(e),
     };
-    let libraries = match platform_libraries(args.library.as_deref(), &args.binary) {
+    let versions = FmiVersion::parse_selection(&args.fmi).expect("clap checked the FMI version");
+    let libraries = match platform_libraries(args.library.as_deref(), &args.binary, &versions) {
         Ok(libraries) => libraries,
         Err((message, code)) => return fail(message, code),
     };
     println!("drive trains: {}", loaded.drives);
     print!("{}", describe_loop(&loaded.robot, &plan));
-    let versions = FmiVersion::parse_selection(&args.fmi).expect("clap checked the FMI version");
     match plan
         .closed_loop(&loaded, args.force, &versions)
         .write(&libraries, &args.out)
@@ -138,6 +139,7 @@ pub fn run(args: &ExportArgs) -> ExitCode {
 fn platform_libraries(
     library: Option<&Path>,
     binaries: &[String],
+    versions: &[FmiVersion],
 ) -> Result<Vec<PlatformLibrary>, (String, u8)> {
     let mut libraries: Vec<PlatformLibrary> = Vec::new();
     for given in binaries {
@@ -147,7 +149,7 @@ fn platform_libraries(
                 USAGE_ERROR,
             )
         })?;
-        let library = platform_library(platform, Path::new(file)).map_err(|e| match e {
+        let library = platform_library(platform, Path::new(file), versions).map_err(|e| match e {
             LibraryError::UnknownPlatform(message) => (format!("--binary {given}: {message}"), USAGE_ERROR),
             LibraryError::Unusable(message) => (format!("--binary {given}: {message}"), 1),
         })?;

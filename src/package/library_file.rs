@@ -3,7 +3,7 @@
 
 use super::archive::PlatformLibrary;
 use super::fmi_version::FmiVersion;
-use super::platform_binary::{Arch, PLATFORMS, read_platform_binary};
+use super::platform_binary::{Arch, PLATFORMS, Platform, read_platform_binary};
 use std::path::Path;
 
 /// The bytes of the robofmu shared library every FMU carries: `library`, or
@@ -38,13 +38,18 @@ pub enum LibraryError {
     /// The platform is not one export takes.
     UnknownPlatform(String),
     /// The file cannot be read, or is not an x86-64 library of that platform exporting
-    /// every fmi2 Co-Simulation function.
+    /// every function of each FMI version it is packaged for.
     Unusable(String),
 }
 
 /// The library `file` for the FMI 2.0 platform folder `platform` (linux64, win64,
-/// darwin64: the 64-bit x86 platforms robofmu is built for).
-pub fn platform_library(platform: &str, file: &Path) -> Result<PlatformLibrary, LibraryError> {
+/// darwin64: the 64-bit x86 platforms robofmu is built for), to go into FMUs of
+/// `versions`.
+pub fn platform_library(
+    platform: &str,
+    file: &Path,
+    versions: &[FmiVersion],
+) -> Result<PlatformLibrary, LibraryError> {
     let taken: Vec<(&'static str, &'static str)> = PLATFORMS
         .iter()
         .filter(|p| p.arch == Arch::X86_64)
@@ -60,13 +65,19 @@ pub fn platform_library(platform: &str, file: &Path) -> Result<PlatformLibrary, 
     let shown = file.display();
     let bytes =
         std::fs::read(file).map_err(|e| LibraryError::Unusable(format!("cannot read {shown}: {e}")))?;
-    let binary = read_platform_binary(FmiVersion::Fmi2, platform, &bytes)
-        .map_err(|e| LibraryError::Unusable(format!("{shown} is {e}")))?;
-    if !binary.missing.is_empty() {
-        return Err(LibraryError::Unusable(format!(
-            "{shown} does not export {}",
-            binary.missing.join(", ")
-        )));
+    let folders = Platform::of_folder(FmiVersion::Fmi2, platform).expect("a platform export takes");
+    for &version in versions {
+        let folder = folders
+            .folder(version)
+            .expect("an x86-64 platform of both versions");
+        let binary = read_platform_binary(version, folder, &bytes)
+            .map_err(|e| LibraryError::Unusable(format!("{shown} is {e}")))?;
+        if !binary.missing.is_empty() {
+            return Err(LibraryError::Unusable(format!(
+                "{shown} does not export {} (needed for the {version} FMUs; --fmi chooses the versions)",
+                binary.missing.join(", ")
+            )));
+        }
     }
     Ok(PlatformLibrary {
         platform,
