@@ -2,8 +2,9 @@
 
 A worker killed in the middle of a study, and the study process itself killed, still end with
 every run's row exactly once; a finished study computes nothing new; a diverged run is a row with
-its reason; a study file that cannot run says what is wrong in it. The planar arm's exported
-System is the system (every run is one `robofmu simulate`, about 0.1 s).
+its reason; a study file that cannot run says what is wrong in it; a chunk run in one
+`robofmu simulate --batch` process gives the rows a process per run gives, bit for bit. The planar
+arm's exported System is the system.
 """
 
 import os
@@ -40,6 +41,18 @@ samples = {samples}
 seed = 7
 "Manipulator.payload_mass" = {{uniform = [0.0, 2.0]}}
 "Manipulator.payload_com[3]" = {{normal = [0.05, 0.01]}}
+"""
+
+
+# A gain past the step limit diverges, a negative kp is refused at initialization, and the runs after
+# either must not notice.
+BOTH_WAYS_STUDY = """
+system = "{system}"
+stop = 0.5
+
+[grid]
+"PiDrive.kp[1]" = [-1.0, 600.0, 744.0]
+"PiDrive.gamma[*]" = [0.0, 1000.0, 5.0]
 """
 
 
@@ -165,3 +178,16 @@ def test_a_misspelt_study_file_is_named_with_the_closest_ones(robofmu):
                             capture_output=True, text=True)
     assert result.returncode == 2, result
     assert f"{study} does not exist (did you mean {REPO_ROOT / 'studies' / 'cicese_gain_map.toml'}" in result.stderr, result.stderr
+
+
+def test_a_batch_process_per_chunk_gives_the_rows_of_a_process_per_run(robofmu, system, client, tmp_path):
+    study = Study(write_study(tmp_path, BOTH_WAYS_STUDY, system=system), robofmu, tmp_path)
+    rows = {}
+    for batch in (True, False):
+        out = tmp_path / f"batch-{batch}"
+        assert run_study(study, out, client, robofmu, chunk=9, progress=False, batch=batch) == (9, 9)
+        rows[batch] = read_results(out).drop(columns="run_seconds").sort_values("key").reset_index(drop=True)
+    assert rows[True].equals(rows[False]), rows[True].compare(rows[False])
+    reasons = rows[True]["reason"].dropna().tolist()
+    assert sum("kp[1] = -1" in r for r in reasons) == 3, reasons
+    assert sum(r.startswith("Manipulator fmi2DoStep") for r in reasons) == 2, reasons

@@ -2,8 +2,9 @@
 checked (`Study`), its runs on a Dask client (`run_study`), their results (`read_results`) and
 pictures (`plot`). scripts/sweep.py is its command line.
 
-A study file (TOML) names the system, the parameters to vary and the run settings; every run is
-one `robofmu simulate SYSTEM --json` (native: no Python in the inner loop), and the runs go to
+A study file (TOML) names the system, the parameters to vary and the run settings; every chunk of
+runs is one `robofmu simulate SYSTEM --batch -` (native: no Python in the inner loop; the system
+loaded once, each run's summary a JSON line), and the chunks go to
 `dask.distributed`, by default a LocalCluster with one worker per core, or an existing cluster
 (`--scheduler tcp://HOST:PORT`). Runs travel in chunks (one Dask task per chunk), keyed by their
 parameters: results stream into a Parquet dataset (a folder of part files, one per chunk) as
@@ -54,6 +55,7 @@ import math
 import os
 import subprocess
 import sys
+import threading
 import time
 import tomllib
 import xml.etree.ElementTree as ElementTree
@@ -288,8 +290,24 @@ def failed_row(reason):
     return {**metrics({}), "diverged": True, "reason": reason}
 
 
-def run_chunk(robofmu, system, base, runs):
-    """Runs a chunk of (key, values, settings); returns one row per run, failures included."""
+def error_of(stderr):
+    """What a `robofmu simulate` process that gave no summary said: its error, without the prefix."""
+    lines = stderr.strip().splitlines()
+    starts = [k for k, line in enumerate(lines) if line.startswith("robofmu: error: ")]
+    if not starts:
+        return lines[-1] if lines else "no output"
+    return "\n".join(lines[starts[-1]:]).removeprefix("robofmu: error: ")
+
+
+def row_of(key, values, summary, reason, seconds):
+    """The results row of one run: its summary's metrics, or the reason it gave none."""
+    row = metrics(summary) if summary is not None else failed_row(reason)
+    return {"key": key, **{f"param:{name}": value for name, value in values.items()}, **row,
+            "run_seconds": seconds}
+
+
+def run_each(robofmu, system, base, runs):
+    """Runs a chunk of (key, values, settings) as one `robofmu simulate` process per run."""
     rows = []
     for key, values, settings in runs:
         started = time.perf_counter()
@@ -297,15 +315,42 @@ def run_chunk(robofmu, system, base, runs):
         try:
             result = subprocess.run(command, capture_output=True, text=True, timeout=3600)
             summary = json.loads(result.stdout) if result.stdout.strip() else None
-            if summary is None:  # no run at all, e.g. a value the unit refuses: its error says which
-                message = result.stderr.strip().splitlines()
-                row = failed_row(f"robofmu simulate exited {result.returncode}: {message[-1] if message else ''}")
-            else:
-                row = metrics(summary)
+            reason = None if summary is not None else error_of(result.stderr)
         except (subprocess.TimeoutExpired, json.JSONDecodeError, OSError) as error:
-            row = failed_row(f"{type(error).__name__}: {error}")
-        rows.append({"key": key, **{f"param:{name}": value for name, value in values.items()}, **row,
-                     "run_seconds": time.perf_counter() - started})
+            summary, reason = None, f"{type(error).__name__}: {error}"
+        rows.append(row_of(key, values, summary, reason, time.perf_counter() - started))
+    return rows
+
+
+def run_batch(robofmu, system, base, runs):
+    """Runs a chunk of (key, values, settings) through `robofmu simulate --batch -`: one process
+    loads the system once for every run. Should the process end early (a crash in a third-party
+    FMU), the run it was on gets the reason and a new process goes on with the rest."""
+    rows = []
+    while len(rows) < len(runs):
+        rest = runs[len(rows):]
+        lines = "".join(json.dumps({"key": key, "set": settings[1::2]}) + "\n" for key, _, settings in rest)
+        # A batch prints every run's --json summary itself.
+        command = [robofmu, "simulate", system, "--batch", "-", *(a for a in base if a != "--json")]
+        process = subprocess.Popen(command, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                   text=True)
+        # Runs are fed from a thread, so that a long chunk never fills a pipe both ends wait on.
+        feeder = threading.Thread(target=lambda: (process.stdin.write(lines), process.stdin.close()))
+        feeder.start()
+        started = time.perf_counter()
+        for (key, values, _), line in zip(rest, process.stdout):
+            answer = json.loads(line)
+            summary = None if "error" in answer else answer
+            now = time.perf_counter()
+            rows.append(row_of(key, values, summary, answer.get("error"), now - started))
+            started = now
+        stderr = process.stderr.read()
+        process.wait()
+        feeder.join()
+        if len(rows) < len(runs):
+            key, values, _ = runs[len(rows)]
+            reason = f"robofmu simulate --batch exited {process.returncode}: {error_of(stderr)}"
+            rows.append(row_of(key, values, None, reason, time.perf_counter() - started))
     return rows
 
 
@@ -354,8 +399,9 @@ def read_results(out):
 # --- running on Dask -------------------------------------------------------------------------
 
 
-def run_study(study, out, client, robofmu=None, chunk=None, progress=True):
-    """Runs every run of the study not yet in `out` on `client`; returns (computed, total)."""
+def run_study(study, out, client, robofmu=None, chunk=None, progress=True, batch=True):
+    """Runs every run of the study not yet in `out` on `client`, each chunk in one batch process (or
+    a process per run, `batch=False`); returns (computed, total)."""
     from dask.distributed import as_completed
 
     robofmu = str(robofmu or ROBOFMU)
@@ -376,7 +422,7 @@ def run_study(study, out, client, robofmu=None, chunk=None, progress=True):
     chunks = [todo[k:k + chunk] for k in range(0, len(todo), chunk)]
     base = study.base_arguments()
     futures = [
-        client.submit(run_chunk, robofmu, str(study.system), base, c, pure=False,
+        client.submit(run_batch if batch else run_each, robofmu, str(study.system), base, c, pure=False,
                       key="robofmu-chunk-" + hashlib.sha256("".join(r[0] for r in c).encode()).hexdigest()[:20],
                       retries=3)
         for c in chunks

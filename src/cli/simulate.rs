@@ -4,7 +4,11 @@ use super::animate::write_page;
 use super::progress_bar::with_progress;
 use super::{USAGE_ERROR, fail};
 use robofmu::design::read_design;
-use robofmu::master::{Extremes, Report, Request, Scheme, SimulateError, plot, simulate};
+use robofmu::contract::DesignFile;
+use robofmu::master::{Batch, BatchRun, Extremes, Report, Request, Scheme, SimulateError, plot, result_line, simulate};
+use robofmu::progress::Silent;
+use std::collections::HashMap;
+use std::io::{BufRead, Write};
 use robofmu::replay::{FRAME_RATE, ReplayRequest, RunTable, replay, robot_of_run};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -62,6 +66,15 @@ pub struct SimulateArgs {
     /// A folder to find the replay's meshes in (see `robofmu animate --help`; repeatable).
     #[arg(long, value_name = "DIR", requires = "animate")]
     mesh_path: Vec<PathBuf>,
+    /// Run the system once per line of RUNS.jsonl (`-`: standard input), each line a JSON
+    /// object of what the run changes: "set" (an object of COMPONENT.VARIABLE values, or a
+    /// list of --set strings), "stop", "step", "settle", "master", "params" (a design
+    /// file), and a "key" given back; the options given here are every run's defaults.
+    /// The system is read and its FMUs loaded once; each run gets fresh instances and
+    /// prints one line, in order: its --json summary with its key, or its key and the
+    /// "error" that stopped it.
+    #[arg(long, value_name = "RUNS.jsonl", conflicts_with_all = ["csv", "plot", "animate", "json"])]
+    batch: Option<PathBuf>,
     /// Record one communication point in N for --csv and --plot.
     #[arg(long, value_name = "N", default_value_t = 1)]
     record_every: usize,
@@ -81,6 +94,9 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
     if args.record_every == 0 {
         return fail("--record-every must be at least 1", USAGE_ERROR);
     }
+    if let Some(runs) = &args.batch {
+        return run_batch(args, runs);
+    }
     let design = match &args.params {
         Some(path) => match read_design(path) {
             Ok(design) => Some(design),
@@ -90,11 +106,7 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
     };
     let request = Request {
         system: &args.system,
-        scheme: if args.master == "jacobi" {
-            Scheme::Jacobi
-        } else {
-            Scheme::GaussSeidel
-        },
+        scheme: scheme(&args.master),
         step: args.step,
         stop: args.stop,
         design: design.as_ref(),
@@ -172,6 +184,85 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
         ExitCode::from(1)
     } else {
         ExitCode::SUCCESS
+    }
+}
+
+/// Runs every line of `runs` on the system loaded once, printing a line per run.
+fn run_batch(args: &SimulateArgs, runs: &Path) -> ExitCode {
+    let mut batch = match Batch::load(&args.system) {
+        Ok(batch) => batch,
+        Err(SimulateError::Usage(message)) => return fail(message, USAGE_ERROR),
+        Err(SimulateError::Failed(message)) => return fail(message, 1),
+    };
+    let input: Box<dyn BufRead> = if runs == Path::new("-") {
+        Box::new(std::io::stdin().lock())
+    } else {
+        match std::fs::File::open(runs) {
+            Ok(file) => Box::new(std::io::BufReader::new(file)),
+            Err(e) => return fail(format!("cannot read {}: {e}", runs.display()), 1),
+        }
+    };
+    let mut out = std::io::stdout().lock();
+    let mut designs: HashMap<PathBuf, DesignFile> = HashMap::new();
+    for (k, line) in input.lines().enumerate() {
+        let line = match line {
+            Ok(line) => line,
+            Err(e) => return fail(format!("{}: line {}: {e}", runs.display(), k + 1), 1),
+        };
+        if line.trim().is_empty() {
+            continue;
+        }
+        let key = serde_json::from_str::<serde_json::Value>(&line)
+            .ok()
+            .and_then(|v| v.get("key").cloned());
+        let result = BatchRun::parse(&line, k + 1).and_then(|run| batch_run(args, &mut batch, &run, &mut designs));
+        let printed = writeln!(out, "{}", result_line(key.as_ref(), result)).and_then(|()| out.flush());
+        if printed.is_err() {
+            // The reader went away (e.g. a closed pipe): nothing more to say to anyone.
+            return ExitCode::from(1);
+        }
+    }
+    ExitCode::SUCCESS
+}
+
+/// One run of a batch: its summary, or why it did not run.
+fn batch_run(
+    args: &SimulateArgs,
+    batch: &mut Batch,
+    run: &BatchRun,
+    designs: &mut HashMap<PathBuf, DesignFile>,
+) -> Result<serde_json::Value, String> {
+    let params = run.params.as_ref().or(args.params.as_ref());
+    let design = match params {
+        Some(path) if !designs.contains_key(path) => {
+            designs.insert(path.clone(), read_design(path)?);
+            designs.get(path)
+        }
+        Some(path) => designs.get(path),
+        None => None,
+    };
+    let settings: Vec<String> = args.set.iter().chain(&run.settings).cloned().collect();
+    let request = Request {
+        system: &args.system,
+        scheme: run.scheme.unwrap_or_else(|| scheme(&args.master)),
+        step: run.step.or(args.step),
+        stop: run.stop.or(args.stop),
+        design,
+        settings: &settings,
+        record_every: None,
+        record_interval: None,
+        settle: run.settle.or(args.settle),
+        strict: args.strict,
+    };
+    let report = batch.run(&request, &mut Silent).map_err(|e| e.to_string())?;
+    Ok(report.to_json())
+}
+
+fn scheme(master: &str) -> Scheme {
+    if master == "jacobi" {
+        Scheme::Jacobi
+    } else {
+        Scheme::GaussSeidel
     }
 }
 

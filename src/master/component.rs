@@ -7,7 +7,7 @@ use super::fmi3_instance::{Fmi3Failure, Fmi3Instance};
 use super::log_capture;
 use super::model::parse_fmi2;
 pub use super::model::{Model, ValueType};
-use super::model_fmi3::parse_fmi3;
+use super::model_fmi3::{Layout, parse_fmi3};
 use crate::contract::SETTINGS_FILE;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
@@ -15,6 +15,7 @@ use fmi::fmi2::{Fmi2Error, Fmi2Res};
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{Fmi3Error, Fmi3Model, Fmi3Res};
 use std::path::Path;
+use std::sync::Arc;
 
 /// What a call that did not fail returned.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -53,25 +54,36 @@ const FMI3_CALLS: CallNames = CallNames {
 };
 
 enum Instance {
-    // Each instance is declared before its import, so that it is freed before the
-    // extracted FMU is deleted.
-    Fmi2 {
-        instance: Box<InstanceCS>,
-        _import: Fmi2Import,
-    },
-    Fmi3 {
-        instance: Box<Fmi3Instance>,
-        _import: Fmi3Import,
-    },
+    Fmi2(Box<InstanceCS>),
+    Fmi3(Box<Fmi3Instance>),
+}
+
+enum Import {
+    Fmi2(Fmi2Import),
+    Fmi3 { import: Fmi3Import, layout: Layout },
+}
+
+/// An FMU imported once (extracted, its library loaded, its description read), from
+/// which every run of a batch instantiates its component afresh.
+pub struct Fmu {
+    import: Import,
+    model: Arc<Model>,
+    /// Where the FMU is extracted.
+    directory: std::path::PathBuf,
+    /// The FMU in messages.
+    at: String,
 }
 
 pub struct Component {
     pub name: String,
-    pub model: Model,
+    pub model: Arc<Model>,
     /// Where the FMU is extracted.
     pub directory: std::path::PathBuf,
     pub calls: &'static CallNames,
+    // Declared before the import, so that the instance is freed before the extracted
+    // FMU is deleted.
     instance: Instance,
+    _fmu: Arc<Fmu>,
     /// The component's slot in the log capture (FMI 3.0's callback does not name it).
     log_slot: usize,
 }
@@ -147,40 +159,24 @@ fn fmi3_returned(result: Result<Fmi3Res, Fmi3Error>, call: &'static str) -> Call
     }
 }
 
-impl Component {
-    /// Loads `fmu` (FMI 2.0 or 3.0, as its description says) as component `name` and
-    /// instantiates it (logging on); `shown` names the FMU in messages.
-    pub fn load(name: &str, fmu: &Path, shown: &str) -> Result<Component, String> {
+impl Fmu {
+    /// Imports `fmu` (FMI 2.0 or 3.0, as its description says) for component `name`;
+    /// `shown` names the FMU in messages.
+    pub fn load(name: &str, fmu: &Path, shown: &str) -> Result<Fmu, String> {
         let at = format!("component '{name}' ({shown})");
         let version = fmi::import::peek_descr_path(fmu)
             .map_err(|e| format!("{at}: cannot read the FMU's modelDescription.xml: {e}"))?
             .fmi_version;
-        let log_slot = log_capture::slot(name);
-        let (mut model, directory, calls, instance) = if version.starts_with("3.") {
+        let (mut model, directory, import) = if version.starts_with("3.") {
             let (import, root) = import_fmi3(fmu, &at)?;
             let directory = fmi::traits::FmiImport::archive_path(&import).to_owned();
             let (model, layout) = parse_fmi3(&root, &at)?;
-            log_capture::calling(log_slot);
-            let instance = import
-                .instantiate_cs(name, false, true, false, false, &[])
-                .map_err(|e| instantiate_error(&at, name, "fmi3InstantiateCoSimulation", e))?;
-            let instance = Instance::Fmi3 {
-                instance: Box::new(Fmi3Instance::new(instance, layout)),
-                _import: import,
-            };
-            (model, directory, &FMI3_CALLS, instance)
+            (model, directory, Import::Fmi3 { import, layout })
         } else if version.starts_with("2.") {
             let import: Fmi2Import = fmi::import::from_path(fmu).map_err(|e| load_error(&at, e))?;
             let directory = fmi::traits::FmiImport::archive_path(&import).to_owned();
             let model = parse_fmi2(&read_description(&directory, &at)?, &at)?;
-            let instance = import
-                .instantiate_cs(name, false, true)
-                .map_err(|e| instantiate_error(&at, name, "fmi2Instantiate", e))?;
-            let instance = Instance::Fmi2 {
-                instance: Box::new(instance),
-                _import: import,
-            };
-            (model, directory, &FMI2_CALLS, instance)
+            (model, directory, Import::Fmi2(import))
         } else {
             return Err(format!(
                 "{at}: the FMU is FMI {version}; this master runs FMI 2.0 and 3.0 Co-Simulation FMUs"
@@ -189,12 +185,43 @@ impl Component {
         model.settings = std::fs::read_to_string(directory.join("resources").join(SETTINGS_FILE))
             .ok()
             .and_then(|text| serde_json::from_str(&text).ok());
+        Ok(Fmu {
+            import,
+            model: Arc::new(model),
+            directory,
+            at,
+        })
+    }
+}
+
+impl Component {
+    /// A new instance of `fmu` named `name` (logging on).
+    pub fn instantiate(fmu: &Arc<Fmu>, name: &str) -> Result<Component, String> {
+        let log_slot = log_capture::slot(name);
+        let at = &fmu.at;
+        let (calls, instance) = match &fmu.import {
+            Import::Fmi3 { import, layout } => {
+                log_capture::calling(log_slot);
+                let instance = import
+                    .instantiate_cs(name, false, true, false, false, &[])
+                    .map_err(|e| instantiate_error(at, name, "fmi3InstantiateCoSimulation", e))?;
+                let instance = Instance::Fmi3(Box::new(Fmi3Instance::new(instance, layout.clone())));
+                (&FMI3_CALLS, instance)
+            }
+            Import::Fmi2(import) => {
+                let instance = import
+                    .instantiate_cs(name, false, true)
+                    .map_err(|e| instantiate_error(at, name, "fmi2Instantiate", e))?;
+                (&FMI2_CALLS, Instance::Fmi2(Box::new(instance)))
+            }
+        };
         Ok(Component {
             name: name.to_owned(),
-            model,
-            directory,
+            model: Arc::clone(&fmu.model),
+            directory: fmu.directory.clone(),
             calls,
             instance,
+            _fmu: Arc::clone(fmu),
             log_slot,
         })
     }
@@ -202,13 +229,13 @@ impl Component {
     /// Enters Initialization Mode (FMI 2.0: after fmi2SetupExperiment) for `start` to `stop`.
     pub fn setup(&mut self, start: f64, stop: Option<f64>) -> CallResult {
         match &mut self.instance {
-            Instance::Fmi2 { instance, .. } => {
+            Instance::Fmi2(instance) => {
                 let call = "fmi2SetupExperiment";
                 fmi2_returned(instance.setup_experiment(None, start, stop), call)?;
                 let call = "fmi2EnterInitializationMode";
                 fmi2_returned(instance.enter_initialization_mode(), call)
             }
-            Instance::Fmi3 { instance, .. } => {
+            Instance::Fmi3(instance) => {
                 log_capture::calling(self.log_slot);
                 let call = "fmi3EnterInitializationMode";
                 fmi3_returned(instance.enter_initialization_mode(start, stop), call)
@@ -218,10 +245,10 @@ impl Component {
 
     pub fn exit_initialization(&mut self) -> CallResult {
         match &mut self.instance {
-            Instance::Fmi2 { instance, .. } => {
+            Instance::Fmi2(instance) => {
                 fmi2_returned(instance.exit_initialization_mode(), "fmi2ExitInitializationMode")
             }
-            Instance::Fmi3 { instance, .. } => {
+            Instance::Fmi3(instance) => {
                 log_capture::calling(self.log_slot);
                 fmi3_returned(instance.exit_initialization_mode(), "fmi3ExitInitializationMode")
             }
@@ -234,8 +261,8 @@ impl Component {
             return Ok(Returned::Ok);
         }
         match &mut self.instance {
-            Instance::Fmi2 { instance, .. } => fmi2_returned(instance.get_real(vrs, values), "fmi2GetReal"),
-            Instance::Fmi3 { instance, .. } => {
+            Instance::Fmi2(instance) => fmi2_returned(instance.get_real(vrs, values), "fmi2GetReal"),
+            Instance::Fmi3(instance) => {
                 log_capture::calling(self.log_slot);
                 fmi3_returned(instance.get_float64(vrs, values), "fmi3GetFloat64")
             }
@@ -248,8 +275,8 @@ impl Component {
             return Ok(Returned::Ok);
         }
         match &mut self.instance {
-            Instance::Fmi2 { instance, .. } => fmi2_returned(instance.set_real(vrs, values), "fmi2SetReal"),
-            Instance::Fmi3 { instance, .. } => {
+            Instance::Fmi2(instance) => fmi2_returned(instance.set_real(vrs, values), "fmi2SetReal"),
+            Instance::Fmi3(instance) => {
                 log_capture::calling(self.log_slot);
                 fmi3_returned(instance.set_float64(vrs, values), "fmi3SetFloat64")
             }
@@ -258,10 +285,10 @@ impl Component {
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
         match &mut self.instance {
-            Instance::Fmi2 { instance, .. } => {
+            Instance::Fmi2(instance) => {
                 fmi2_returned(instance.set_integer(vrs, values), "fmi2SetInteger")
             }
-            Instance::Fmi3 { instance, .. } => {
+            Instance::Fmi3(instance) => {
                 log_capture::calling(self.log_slot);
                 fmi3_returned(instance.set_int32(vrs, values), "fmi3SetInt32")
             }
@@ -270,10 +297,10 @@ impl Component {
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
         match &mut self.instance {
-            Instance::Fmi2 { instance, .. } => {
+            Instance::Fmi2(instance) => {
                 fmi2_returned(instance.set_boolean(vrs, values), "fmi2SetBoolean")
             }
-            Instance::Fmi3 { instance, .. } => {
+            Instance::Fmi3(instance) => {
                 log_capture::calling(self.log_slot);
                 fmi3_returned(instance.set_boolean(vrs, values), "fmi3SetBoolean")
             }
@@ -283,8 +310,8 @@ impl Component {
     #[inline]
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
         match &mut self.instance {
-            Instance::Fmi2 { instance, .. } => fmi2_returned(instance.do_step(t, h, true), "fmi2DoStep"),
-            Instance::Fmi3 { instance, .. } => {
+            Instance::Fmi2(instance) => fmi2_returned(instance.do_step(t, h, true), "fmi2DoStep"),
+            Instance::Fmi3(instance) => {
                 log_capture::calling(self.log_slot);
                 match instance.do_step(t, h) {
                     Ok(returned) => fmi3_returned(Ok(returned), "fmi3DoStep"),
@@ -298,12 +325,23 @@ impl Component {
         }
     }
 
+    /// Back to the state after instantiation, for another run.
+    pub fn reset(&mut self) -> CallResult {
+        match &mut self.instance {
+            Instance::Fmi2(instance) => fmi2_returned(instance.reset(), "fmi2Reset"),
+            Instance::Fmi3(instance) => {
+                log_capture::calling(self.log_slot);
+                fmi3_returned(instance.reset(), "fmi3Reset")
+            }
+        }
+    }
+
     pub fn terminate(&mut self) {
         match &mut self.instance {
-            Instance::Fmi2 { instance, .. } => {
+            Instance::Fmi2(instance) => {
                 let _ = instance.terminate();
             }
-            Instance::Fmi3 { instance, .. } => {
+            Instance::Fmi3(instance) => {
                 log_capture::calling(self.log_slot);
                 instance.terminate();
             }

@@ -8,6 +8,7 @@ use super::component::{Component, ValueType};
 use super::parameters::Assignment;
 use crate::contract::{CheckedResources, Start, URDF_FILE, UnitKind, pi_totals};
 use crate::defaults::StepLimits;
+use crate::model::Robot;
 use crate::workspace::Workspace;
 
 /// The last value `assignments` give `name` of component c.
@@ -110,6 +111,30 @@ fn reals(component: &mut Component, base: &str, n: usize) -> Result<Vec<f64>, St
     Ok(values)
 }
 
+/// What the step-limit check keeps between the runs of one system: the plant's robot,
+/// read once from its resources, and the last values checked with their verdict (a study
+/// that varies no gain computes the limit once).
+#[derive(Default)]
+pub struct StepLimitMemo {
+    robot: Option<Robot>,
+    last: Option<(Vec<f64>, Option<String>)>,
+}
+
+/// The robot of the plant's resources, with its drive trains.
+fn plant_robot(plant: &Component) -> Result<Robot, String> {
+    let resources = plant.directory.join("resources");
+    let read = |file: &str| {
+        std::fs::read_to_string(resources.join(file))
+            .map_err(|e| format!("component '{}': cannot read resources/{file}: {e}", plant.name))
+    };
+    let checked = CheckedResources::read(&read(crate::contract::SETTINGS_FILE)?, &read(URDF_FILE)?)?;
+    let mut robot = checked.robot;
+    robot
+        .set_drives(&checked.settings.drives)
+        .map_err(|e| e.to_string())?;
+    Ok(robot)
+}
+
 /// After initialization: whether a system's robofmu PiDrive and Manipulator, with the
 /// values they now hold, are inside the step limit of `scheme` at `step` at q0; if not,
 /// the message that says so and names the joint whose own loop is fastest.
@@ -117,25 +142,16 @@ pub fn step_limit_violation(
     components: &mut [Component],
     step: f64,
     scheme: Scheme,
+    memo: &mut StepLimitMemo,
 ) -> Result<Option<String>, String> {
     let find = |kind| components.iter().position(|c| is_unit(c, &[kind]));
     let (Some(drive), Some(plant)) = (find(UnitKind::PiDrive), find(UnitKind::Manipulator)) else {
         return Ok(None);
     };
-    let resources = components[plant].directory.join("resources");
-    let read = |file: &str| {
-        std::fs::read_to_string(resources.join(file)).map_err(|e| {
-            format!(
-                "component '{}': cannot read resources/{file}: {e}",
-                components[plant].name
-            )
-        })
-    };
-    let checked = CheckedResources::read(&read(crate::contract::SETTINGS_FILE)?, &read(URDF_FILE)?)?;
-    let mut robot = checked.robot;
-    robot
-        .set_drives(&checked.settings.drives)
-        .map_err(|e| e.to_string())?;
+    if memo.robot.is_none() {
+        memo.robot = Some(plant_robot(&components[plant])?);
+    }
+    let mut robot = memo.robot.clone().expect("read above");
     let n = robot.dof();
     let q = reals(&mut components[plant], "q", n)?;
     let armature = reals(&mut components[plant], "armature", n)?;
@@ -143,29 +159,49 @@ pub fn step_limit_violation(
     let kp = reals(&mut components[drive], "kp", n)?;
     let ki = reals(&mut components[drive], "ki", n)?;
     let gamma = reals(&mut components[drive], "gamma", n)?;
+    let checked: Vec<f64> = [&q, &armature, &viscous, &kp, &ki, &gamma]
+        .into_iter()
+        .flatten()
+        .copied()
+        .chain([step, scheme as u8 as f64])
+        .collect();
+    if let Some((values, verdict)) = &memo.last
+        && values.iter().map(|v| v.to_bits()).eq(checked.iter().map(|v| v.to_bits()))
+    {
+        return Ok(verdict.clone());
+    }
+    let verdict = violation(&mut robot, step, scheme, [&q, &armature, &viscous, &kp, &ki, &gamma]);
+    memo.last = Some((checked, verdict.clone()));
+    Ok(verdict)
+}
+
+/// The step-limit check of `robot` with the plant's and drive's values.
+fn violation(robot: &mut Robot, step: f64, scheme: Scheme, values: [&Vec<f64>; 6]) -> Option<String> {
+    let [q, armature, viscous, kp, ki, gamma] = values;
+    let n = robot.dof();
     for (i, joint) in robot.joints.iter_mut().enumerate() {
         joint.drive.armature = armature[i];
         joint.drive.viscous = viscous[i];
     }
     let kp_total: Vec<f64> = (0..n).map(|i| pi_totals(kp[i], ki[i], gamma[i]).0).collect();
-    let mut ws = Workspace::new(&robot);
-    let limits = StepLimits::of(&robot, &mut ws, std::slice::from_ref(&q), &kp_total);
+    let mut ws = Workspace::new(robot);
+    let limits = StepLimits::of(robot, &mut ws, std::slice::from_ref(q), &kp_total);
     let limit = match scheme {
         Scheme::GaussSeidel => limits.gauss_seidel,
         Scheme::Jacobi => limits.jacobi,
     };
     if step < limit {
-        return Ok(None);
+        return None;
     }
-    let mass = crate::dynamics::crba(&robot, &mut ws, &q);
+    let mass = crate::dynamics::crba(robot, &mut ws, q);
     let rate = |i: usize| (kp_total[i] - viscous[i]).max(0.0) / mass[(i, i)];
     let fastest = (0..n).max_by(|&a, &b| rate(a).total_cmp(&rate(b))).unwrap_or(0);
-    Ok(Some(format!(
+    Some(format!(
         "the drive gains put the separate PiDrive + Manipulator pair past its step limit: h = {step} s >= {limit:.3e} s ({} master, at q0), so the loop is unstable; joint '{}' (Kp[{}] = {:.4e} against M_ii = {:.3e}) has the fastest velocity loop. Lower its gain, shorten the step, or run the DrivenSystem, whose plant integrates the drive inside",
         scheme.name(),
         robot.joints[fastest].name,
         fastest + 1,
         kp_total[fastest],
         mass[(fastest, fastest)]
-    )))
+    ))
 }

@@ -174,6 +174,14 @@ impl Fmi3Instance {
         Ok(stepped)
     }
 
+    /// Back to the state after instantiation: the values set are the start values again.
+    pub fn reset(&mut self) -> Result<Fmi3Res, Fmi3Error> {
+        self.floats_set.clone_from(&self.layout.float64.start);
+        self.integers_set.clone_from(&self.layout.int32.start);
+        self.booleans_set.clone_from(&self.layout.boolean.start);
+        self.instance.reset()
+    }
+
     pub fn terminate(&mut self) {
         let _ = self.instance.terminate();
     }

@@ -6,6 +6,7 @@
 
 pub mod allocation_count;
 mod axis;
+mod batch;
 mod component;
 mod drive_check;
 mod exchange;
@@ -27,16 +28,19 @@ mod torque_scale;
 mod tracking;
 mod wiring;
 
+pub use batch::{Batch, BatchRun, result_line};
 pub use plot::{Figure, PlotColumns, plot};
 pub use recorder::Recorder;
 pub use run::{Failure, Scheme, Statistics};
 pub use summary::Rates;
+pub use system::{LoadedSystem, load_system};
 pub use tracking::{Extremes, Tracking};
 
 use crate::contract::{DesignFile, SETTINGS_FILE, URDF_FILE};
 use crate::progress::Progress;
 use crate::ssp::{ClosedLoop, Role};
 use component::Component;
+use drive_check::StepLimitMemo;
 use exchange::Exchange;
 use std::path::Path;
 use tracking::{Probe, role_variables};
@@ -158,8 +162,30 @@ impl std::fmt::Display for SimulateError {
 
 /// Runs the system of `request`, telling `progress` how far it has got.
 pub fn simulate(request: &Request, progress: &mut dyn Progress) -> Result<Report, SimulateError> {
+    simulate_loaded(&load_system(request.system)?, request, progress)
+}
+
+/// Runs `system` (loaded from `request.system`) as `request` says, with fresh instances
+/// of its components, freed when the run ends.
+pub fn simulate_loaded(
+    system: &LoadedSystem,
+    request: &Request,
+    progress: &mut dyn Progress,
+) -> Result<Report, SimulateError> {
     log_capture::install();
-    let mut system = system::load_system(request.system)?;
+    let mut memo = StepLimitMemo::default();
+    run_instances(system, &mut system.instantiate()?, request, &mut memo, progress)
+}
+
+/// Runs `system` on `components`, its instances as they are after instantiation (or a
+/// reset); `memo` keeps what the step-limit check can reuse from the system's last run.
+fn run_instances(
+    system: &LoadedSystem,
+    components: &mut [Component],
+    request: &Request,
+    memo: &mut StepLimitMemo,
+    progress: &mut dyn Progress,
+) -> Result<Report, SimulateError> {
     let at = request.system.display().to_string();
     let experiment = system.description.experiment;
     let step = positive(
@@ -184,8 +210,7 @@ pub fn simulate(request: &Request, progress: &mut dyn Progress) -> Result<Report
     let steps = ((stop - start) / step - 1e-9).ceil().max(1.0) as usize;
     let end = start + steps as f64 * step;
 
-    let wiring = wiring::wire(&system.description, &system.components)?;
-    let components = &mut system.components;
+    let wiring = wiring::wire(&system.description, components)?;
     let mut assignments = parameters::from_bindings(
         components,
         &system.parameters,
@@ -227,7 +252,7 @@ pub fn simulate(request: &Request, progress: &mut dyn Progress) -> Result<Report
     }
 
     let mut warnings = Vec::new();
-    match drive_check::step_limit_violation(components, step, request.scheme) {
+    match drive_check::step_limit_violation(components, step, request.scheme, memo) {
         Ok(None) => {}
         Ok(Some(violation)) if request.strict => {
             return Err(SimulateError::Failed(format!("{violation} (--strict)")));

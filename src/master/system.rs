@@ -4,7 +4,8 @@
 //! and named through their prefixes and mappings (.ssm files or inline).
 
 use super::SimulateError;
-use super::component::Component;
+use super::component::{Component, Fmu};
+use std::sync::Arc;
 use crate::ssp::{
     MappedParameter, MappingSource, ParameterBinding, ParameterValues, SSD_FILE, SystemDescription,
     UnitDefinition, map_parameters, read_parameter_mapping, read_parameter_set, read_system,
@@ -22,13 +23,26 @@ pub struct BoundValues {
 
 pub struct LoadedSystem {
     pub description: SystemDescription,
-    pub components: Vec<Component>,
+    /// Each component's FMU, imported once: every run instantiates them afresh.
+    fmus: Vec<Arc<Fmu>>,
     /// Per component, its bindings in order.
     pub parameters: Vec<Vec<BoundValues>>,
     /// The bindings of the system itself (names `component.variable`).
     pub system_parameters: Vec<BoundValues>,
-    /// The extracted archive, deleted when the system is dropped (after the components).
+    /// The extracted archive, deleted when the system is dropped (after the FMUs).
     _extracted: Option<tempfile::TempDir>,
+}
+
+impl LoadedSystem {
+    /// A fresh instance of every component, in the system's order.
+    pub fn instantiate(&self) -> Result<Vec<Component>, String> {
+        self.description
+            .components
+            .iter()
+            .zip(&self.fmus)
+            .map(|(c, fmu)| Component::instantiate(fmu, &c.name))
+            .collect()
+    }
 }
 
 /// Where the system's files are, and how to name one of them in messages.
@@ -173,7 +187,7 @@ pub fn load_system(path: &Path) -> Result<LoadedSystem, SimulateError> {
     if description.components.is_empty() {
         return Err(format!("{at}: the system has no components").into());
     }
-    let mut components = Vec::new();
+    let mut fmus = Vec::new();
     let mut parameters = Vec::new();
     for c in &description.components {
         let fmu = location.base.join(&c.source);
@@ -187,7 +201,7 @@ pub fn load_system(path: &Path) -> Result<LoadedSystem, SimulateError> {
             }
             .into());
         }
-        components.push(Component::load(&c.name, &fmu, &location.name(&c.source))?);
+        fmus.push(Arc::new(Fmu::load(&c.name, &fmu, &location.name(&c.source))?));
         let bindings = c
             .parameter_bindings
             .iter()
@@ -202,7 +216,7 @@ pub fn load_system(path: &Path) -> Result<LoadedSystem, SimulateError> {
         .collect::<Result<_, _>>()?;
     Ok(LoadedSystem {
         description,
-        components,
+        fmus,
         parameters,
         system_parameters,
         _extracted: location.extracted,
