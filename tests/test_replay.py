@@ -1,24 +1,24 @@
 """The 3D replay page, opened as a user opens it: from file:// in headless Chromium (WebGL through
-SwiftShader), by tests/replay/check.mjs.
+SwiftShader), by tests/replay/check.mjs. The pages are robofmu's (`simulate --animate`, `animate`)
+and one filled in here from the template, for what robofmu's runs do not show.
 
 Each page must load with no console error and no network request; the arm moves between t = 0 and
 t = T/2 while the background stays put; the tip the scene graph puts at T/2 (urdf-loader's
 kinematics) is `robofmu inspect`'s x(q(T/2)) to 1e-5 m and projects onto the same pixel; the
-scrubber and playback move time. The bundled libraries (assets/replay/vendor.js, LICENSES.txt) are
-what scripts/vendor-replay makes from the pinned lock file, byte for byte.
+scrubber, a click on the plot and playback move time. The bundled libraries (assets/replay/vendor.js,
+LICENSES.txt) are what scripts/vendor-replay makes from the pinned lock file, byte for byte.
 """
 
 import json
 import shutil
 import subprocess
-import xml.etree.ElementTree as ElementTree
 from pathlib import Path
 
 import numpy as np
 import pytest
 from PIL import Image
 
-from conftest import ROBOTS_DIR, Once, checked_run
+from conftest import Once, checked_run
 
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parent
@@ -82,31 +82,19 @@ def fill_template(payload):
     return page + rest
 
 
-def hand_made_payload(inspect, urdf, tip, duration=4.0, frames=41):
-    """A run of half sine waves of the joints about 0 (torques clipped at the URDF's effort), the tip path from
-    `robofmu inspect`, no meshes."""
-    text = urdf.read_text()
-    tree = ElementTree.fromstring(text)
-    parent_joint = {joint.find("child").get("link"): joint for joint in tree.iter("joint")}
-    chain, link = [], tip
-    while link in parent_joint:
-        chain.insert(0, parent_joint[link])
-        link = parent_joint[link].find("parent").get("link")
-    chain = [joint for joint in chain if joint.get("type") != "fixed"]
-    joints = [{"name": joint.get("name"), "lower": float(joint.find("limit").get("lower")),
-               "upper": float(joint.find("limit").get("upper")), "tau_max": float(joint.find("limit").get("effort"))}
-              for joint in chain]
+def primitives_payload(inspect, urdf, duration=4.0, frames=41):
+    """A run of PRIMITIVES_URDF written by hand: its joint along half a sine wave, the tip path from
+    `robofmu inspect`, the torque clipped at its limit."""
     time = np.linspace(0.0, duration, frames)
-    q = 0.4 * np.sin(np.pi * time[:, None] / duration + np.arange(len(chain)))
-    tips = [np.array(inspect(urdf, row, tip=tip)["tip_pose"])[:3, 3] for row in q]
-    tau_max = np.array([joint["tau_max"] for joint in joints])
-    tau = np.clip(1.2 * tau_max * np.sin(3 * time[:, None] + np.arange(len(chain))), -tau_max, tau_max)
+    q = 0.4 * np.sin(np.pi * time / duration + 1.0)
+    tips = [np.array(inspect(urdf, [angle], tip="tool")["tip_pose"])[:3, 3] for angle in q]
     return {
-        "format": 1, "title": f"{tree.get('name')}: hand-made {duration:g} s", "robot": tree.get("name"),
-        "urdf": text, "base": link, "tip": tip, "meshes": {}, "joints": joints,
-        "time": time.tolist(), "q": q.tolist(), "tip_actual": [t.tolist() for t in tips],
+        "format": 1, "title": f"primitives: {duration:g} s by hand", "robot": "primitives", "urdf": PRIMITIVES_URDF,
+        "base": "base", "tip": "tool", "meshes": {},
+        "joints": [{"name": "turn", "lower": -1.5, "upper": 1.5, "tau_max": 10.0}],
+        "time": time.tolist(), "q": [[angle] for angle in q], "tip_actual": [t.tolist() for t in tips],
         "tip_desired": [(t + 0.003).tolist() for t in tips], "tip_error": [0.003 * 3**0.5] * frames,
-        "tau": tau.tolist(), "messages": ["hand-made payload"],
+        "tau": [[v] for v in np.clip(12 * np.sin(3 * time), -10, 10)], "messages": [],
     }
 
 
@@ -135,30 +123,45 @@ def run_check(page, tmp_path, points=()):
     return json.loads(result.stdout)
 
 
-@pytest.fixture(scope="module")
-def robots(tmp_path_factory):
-    """{robot: (URDF, tip)} of the robots the page is opened with. The PUMA 560 has no visuals: the
-    page draws its kinematic tree."""
-    primitives = tmp_path_factory.mktemp("replay_robot") / "primitives.urdf"
-    primitives.write_text(PRIMITIVES_URDF)
-    return {"puma560": (ROBOTS_DIR / "puma560.urdf", "tool0"), "primitives": (primitives, "tool")}
+# The pages robofmu makes: the PUMA 560 by `simulate --animate` (no visuals: the page draws its
+# kinematic tree), the UR5 and the Panda by `animate` of a run's CSV with example-robot-data's URDF
+# (meshes found beside it). The UR5 runs robots/ur5.urdf, the same chain without the meshes.
+ANIMATED = {"ur5": ("ur_description/urdf/ur5_robot.urdf", "tool0"),
+            "panda": ("panda_description/urdf/panda.urdf", "panda_link8")}
+ROBOTS = ["puma560", *ANIMATED, "primitives"]
 
 
 @pytest.fixture(scope="module")
-def replay(browser, inspect, robots, tmp_path_factory):
+def replay(browser, robofmu, exported, inspect, erd_robots_dir, tmp_path_factory):
     """`replay(robot)` -> (payload, x at start and middle, check.mjs's report); each page is made and
     opened once."""
     folder = tmp_path_factory.mktemp("replay_pages")
     once = Once()
 
+    def make(robot, page):
+        if robot == "primitives":
+            urdf = folder / "primitives.urdf"
+            urdf.write_text(PRIMITIVES_URDF)
+            page.write_text(fill_template(primitives_payload(inspect, urdf)))
+        elif robot == "puma560":
+            checked_run([robofmu, "simulate", exported(robot).systems["System"], "--animate", page])
+        else:
+            run = folder / f"{robot}.csv"
+            checked_run([robofmu, "simulate", exported(robot).systems["System"], "--csv", run])
+            urdf, tip = ANIMATED[robot]
+            checked_run([robofmu, "animate", run, "--robot", erd_robots_dir / urdf, "--tip", tip, "-o", page])
+
     def opened(robot):
-        urdf, tip = robots[robot]
         page = folder / f"{robot}.html"
-        page.write_text(fill_template(hand_made_payload(inspect, urdf, tip)))
+        make(robot, page)
         payload = payload_of(page)
+        # x from the URDF the page holds, at the joint positions it shows.
+        urdf = folder / f"{robot}_page.urdf"
+        urdf.write_text(payload["urdf"])
         start = payload["time"][0]
         times = (start, start + (payload["time"][-1] - start) / 2)
-        expected = [np.array(inspect(urdf, q_at(payload, t), tip=tip)["tip_pose"])[:3, 3] for t in times]
+        expected = [np.array(inspect(urdf, q_at(payload, t), tip=payload["tip"])["tip_pose"])[:3, 3]
+                    for t in times]
         return payload, expected, run_check(page, folder, expected)
 
     return lambda robot: once(robot, lambda: opened(robot))
@@ -178,7 +181,7 @@ def panel_free_corners(report, size=32, inset=4):
     return [box for box in boxes if not any(overlaps(box, rect) for rect in report["panels"].values())]
 
 
-@pytest.mark.parametrize("robot", ["puma560", "primitives"])
+@pytest.mark.parametrize("robot", ROBOTS)
 def test_the_page_loads_nothing_and_logs_no_error(replay, robot):
     payload, _, report = replay(robot)
     assert report["console_errors"] == [] and report["page_errors"] == []
@@ -186,7 +189,7 @@ def test_the_page_loads_nothing_and_logs_no_error(replay, robot):
     assert report["frames"] == len(payload["time"])
 
 
-@pytest.mark.parametrize("robot", ["puma560", "primitives"])
+@pytest.mark.parametrize("robot", ROBOTS)
 def test_the_scene_puts_the_tip_where_inspect_does(replay, robot):
     _, expected, report = replay(robot)
     for k, (seen, x) in enumerate(zip(report["at"], expected)):
@@ -195,7 +198,7 @@ def test_the_scene_puts_the_tip_where_inspect_does(replay, robot):
         assert np.abs(np.array(seen["tip_projected"]) - seen["projected"][k]).max() < 1.0
 
 
-@pytest.mark.parametrize("robot", ["puma560", "primitives"])
+@pytest.mark.parametrize("robot", ROBOTS)
 def test_the_arm_moves_and_the_background_stays(replay, robot):
     _, _, report = replay(robot)
     shots = [np.asarray(Image.open(seen["screenshot"]).convert("RGB")).astype(int) for seen in report["at"]]
@@ -210,13 +213,22 @@ def test_the_arm_moves_and_the_background_stays(replay, robot):
         assert near_tip.mean() > 0.05, f"the arm did not move near the tip at t = {seen['time']}"
 
 
-def test_the_scrubber_and_playback_move_time(replay):
+def test_the_scrubber_the_plot_and_playback_move_time(replay):
     payload, _, report = replay("puma560")
+    start, end = payload["time"][0], payload["time"][-1]
     scrubber = report["scrubber"]
-    assert scrubber["time"] == pytest.approx(scrubber["set_to"]) and scrubber["time"] > payload["time"][0]
+    assert scrubber["time"] == pytest.approx(scrubber["set_to"]) and scrubber["time"] > start
+    assert start + 0.3 * (end - start) < report["plot_click"]["time"] < start + 0.7 * (end - start)
     playback = report["playback"]
     moved = playback["to"] - playback["from"]
     assert 0.2 < moved <= playback["speed"] * playback["wall_s"] + 0.1, playback
+
+
+@pytest.mark.parametrize("robot", ANIMATED)
+def test_every_mesh_robofmu_found_is_drawn(replay, robot):
+    payload, _, report = replay(robot)
+    assert payload["meshes"]
+    assert report["messages"] == payload["messages"], "the page looked for a mesh by another name"
 
 
 def test_files_the_page_does_not_hold_are_named_not_loaded(replay):

@@ -128,7 +128,8 @@
         function loadMesh(path, manager, urdfMaterial, done) {
             const parts = payload.meshes && payload.meshes[path];
             if (!parts) {
-                messages.push(`mesh not in this page, not drawn: ${path}`);
+                // robofmu already says which meshes it did not find.
+                if (!messages.some(m => m.includes(path))) messages.push(`mesh not in this page, not drawn: ${path}`);
                 done(null);
                 return;
             }
@@ -266,6 +267,13 @@
 
         // --- The scene -----------------------------------------------------------------------------
 
+        // The paths and the tip markers are drawn over the robot: the tip is often inside a hand.
+        function onTop(object) {
+            object.material.depthTest = false;
+            object.renderOrder = 1;
+            return object;
+        }
+
         function pathLine(points, colour, dash) {
             const geometry = new THREE.BufferGeometry().setFromPoints(points.map(p => new THREE.Vector3(...p)));
             const material = dash
@@ -273,12 +281,12 @@
                 : new THREE.LineBasicMaterial({ color: colour });
             const line = new THREE.Line(geometry, material);
             if (dash) line.computeLineDistances();
-            return line;
+            return onTop(line);
         }
 
         function marker(colour, radius) {
-            return new THREE.Mesh(new THREE.SphereGeometry(radius, 16, 10),
-                new THREE.MeshBasicMaterial({ color: colour }));
+            return onTop(new THREE.Mesh(new THREE.SphereGeometry(radius, 16, 10),
+                new THREE.MeshBasicMaterial({ color: colour })));
         }
 
         // Grid lines every 0.1 m (or coarser for large robots) over about three times the reach.
@@ -469,8 +477,17 @@
             return Math.hypot(...sample.actual.map((v, k) => v - sample.desired[k]));
         }
 
+        // Tracking errors run from micrometres to centimetres: each in a unit that shows its digits.
+        function lengthUnit(metres) {
+            const size = Math.abs(metres);
+            if (size < 1e-4) return { name: 'µm', scale: 1e6, digits: 2 };
+            if (size < 0.1) return { name: 'mm', scale: 1e3, digits: 3 };
+            return { name: 'm', scale: 1, digits: 4 };
+        }
+
         function formatLength(metres) {
-            return Math.abs(metres) < 0.1 ? `${(1000 * metres).toFixed(3)} mm` : `${metres.toFixed(4)} m`;
+            const unit = lengthUnit(metres);
+            return `${(unit.scale * metres).toFixed(unit.digits)} ${unit.name}`;
         }
 
         function updatePage(sample) {
@@ -554,7 +571,10 @@
             // joint's +-tau_max, and a wrist's saturation shows as plainly as a shoulder's.
             const normalised = torques && payload.joints.every(j => j.tau_max);
             const charts = [];
-            if (errors) charts.push({ label: '|x̃| (mm)', series: [errors.map(e => 1000 * e)], colours: [SERIES[0]], floor: 0 });
+            if (errors) {
+                const unit = lengthUnit(errors.reduce((a, b) => Math.max(a, b), 0));
+                charts.push({ label: `|x̃| (${unit.name})`, series: [errors.map(e => unit.scale * e)], colours: [SERIES[0]], floor: 0 });
+            }
             if (torques) {
                 const columns = payload.joints.map((joint, k) =>
                     torques.map(row => (normalised ? row[k] / joint.tau_max : row[k])));

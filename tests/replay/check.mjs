@@ -4,8 +4,8 @@
 // POINTS_JSON: [[x, y, z], ...] in the robot's base frame, projected at both times.
 // Printed: console errors and page errors, every network request (none is expected), the page's
 // messages, duration and frames, the rectangles of its panels, at t = start and t = start + duration/2 the
-// screenshot, tipWorld(), its projection and the points' projections, and the time the scrubber
-// and playback moved to.
+// screenshot, tipWorld(), its projection and the points' projections, and the time the scrubber,
+// a click on the plot and playback moved to.
 import { mkdtempSync, rmSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
@@ -92,6 +92,11 @@ try {
         scrubber.dispatchEvent(new Event('input', { bubbles: true }));
         return { set_to: Number(scrubber.value), time: robofmuReplay.time() };
     }, target);
+
+    // A click in the middle of the plot seeks to about the middle of the run.
+    const plot = await page.locator('#plot').boundingBox();
+    await page.mouse.click(plot.x + plot.width / 2, plot.y + plot.height / 2);
+    report.plot_click = { time: await page.evaluate(() => robofmuReplay.time()) };
 
     // Half a second of playback at 2x should move the time about one second on.
     report.playback = await page.evaluate(async () => {
