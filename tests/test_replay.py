@@ -28,7 +28,8 @@ CHROMIUM = Path("/usr/bin/chromium")
 PLACEHOLDERS = ("/*ROBOFMU_VENDOR*/", "/*ROBOFMU_VIEWER*/", "/*ROBOFMU_DATA*/", "<!--ROBOFMU_LICENSES-->")
 
 # A robot of urdf-loader's primitives (box, cylinder, sphere), a texture and a mesh the page does
-# not hold: drawn without any request, the two files named in the page's messages.
+# not hold: drawn without any request, the two files named in the page's messages. Its run
+# (primitives_payload) starts at the joint's upper limit with the torque at its limit.
 PRIMITIVES_URDF = """<?xml version="1.0"?>
 <robot name="primitives">
   <material name="red"><color rgba="0.8 0.2 0.2 1"/></material>
@@ -38,7 +39,7 @@ PRIMITIVES_URDF = """<?xml version="1.0"?>
   </link>
   <joint name="turn" type="revolute">
     <parent link="base"/><child link="arm"/><origin xyz="0 0 0.05"/><axis xyz="0 0 1"/>
-    <limit lower="-1.5" upper="1.5" effort="10" velocity="2"/>
+    <limit lower="-1.5" upper="0.34" effort="10" velocity="2"/>
   </joint>
   <link name="arm">
     <inertial><origin xyz="0.2 0 0.1"/><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
@@ -83,18 +84,19 @@ def fill_template(payload):
 
 
 def primitives_payload(inspect, urdf, duration=4.0, frames=41):
-    """A run of PRIMITIVES_URDF written by hand: its joint along half a sine wave, the tip path from
-    `robofmu inspect`, the torque clipped at its limit."""
+    """A run of PRIMITIVES_URDF written by hand: its joint along half a sine wave from 0.337 rad (0.003
+    short of its limit) to 0.216 at T/2, the tip path from `robofmu inspect`, the torque from its
+    limit (10 N m) at t = 0 to 0 at T/2."""
     time = np.linspace(0.0, duration, frames)
     q = 0.4 * np.sin(np.pi * time / duration + 1.0)
     tips = [np.array(inspect(urdf, [angle], tip="tool")["tip_pose"])[:3, 3] for angle in q]
     return {
         "format": 1, "title": f"primitives: {duration:g} s by hand", "robot": "primitives", "urdf": PRIMITIVES_URDF,
         "base": "base", "tip": "tool", "meshes": {},
-        "joints": [{"name": "turn", "lower": -1.5, "upper": 1.5, "tau_max": 10.0}],
+        "joints": [{"name": "turn", "lower": -1.5, "upper": 0.34, "tau_max": 10.0}],
         "time": time.tolist(), "q": [[angle] for angle in q], "tip_actual": [t.tolist() for t in tips],
         "tip_desired": [(t + 0.003).tolist() for t in tips], "tip_error": [0.003 * 3**0.5] * frames,
-        "tau": [[v] for v in np.clip(12 * np.sin(3 * time), -10, 10)], "messages": [],
+        "tau": [[v] for v in np.clip(12 * np.cos(np.pi * time / duration), -10, 10)], "messages": [],
     }
 
 
@@ -229,6 +231,13 @@ def test_every_mesh_robofmu_found_is_drawn(replay, robot):
     payload, _, report = replay(robot)
     assert payload["meshes"]
     assert report["messages"] == payload["messages"], "the page looked for a mesh by another name"
+
+
+def test_joints_near_a_limit_and_saturated_torques_are_marked(replay):
+    _, _, report = replay("primitives")
+    at_start, at_middle = (seen["joints"] for seen in report["at"])
+    assert at_start == [{"near_limit": True, "saturated": True}]
+    assert at_middle == [{"near_limit": False, "saturated": False}]
 
 
 def test_files_the_page_does_not_hold_are_named_not_loaded(replay):

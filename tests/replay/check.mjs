@@ -75,6 +75,10 @@ try {
             const tip = robofmuReplay.tipWorld();
             return {
                 time: robofmuReplay.time(),
+                joints: [...document.querySelectorAll('#joint-list li')].map(row => ({
+                    near_limit: row.classList.contains('near-limit'),
+                    saturated: row.classList.contains('saturated'),
+                })),
                 tip_world: tip,
                 tip_projected: robofmuReplay.project(tip),
                 projected: points.map(p => robofmuReplay.project(p)),
