@@ -86,7 +86,7 @@ def fill_template(payload):
 def primitives_payload(inspect, urdf, duration=4.0, frames=41):
     """A run of PRIMITIVES_URDF written by hand: its joint along half a sine wave from 0.337 rad (0.003
     short of its limit) to 0.216 at T/2, the tip path from `robofmu inspect`, the torque from its
-    limit (10 N m) at t = 0 to 0 at T/2."""
+    limit (10 N m) at t = 0 to 0 at T/2, and no desired path (as from a CSV without xd columns)."""
     time = np.linspace(0.0, duration, frames)
     q = 0.4 * np.sin(np.pi * time / duration + 1.0)
     tips = [np.array(inspect(urdf, [angle], tip="tool")["tip_pose"])[:3, 3] for angle in q]
@@ -95,7 +95,7 @@ def primitives_payload(inspect, urdf, duration=4.0, frames=41):
         "base": "base", "tip": "tool", "meshes": {},
         "joints": [{"name": "turn", "lower": -1.5, "upper": 0.34, "tau_max": 10.0}],
         "time": time.tolist(), "q": [[angle] for angle in q], "tip_actual": [t.tolist() for t in tips],
-        "tip_desired": [(t + 0.003).tolist() for t in tips], "tip_error": [0.003 * 3**0.5] * frames,
+        "tip_desired": None, "tip_error": None,
         "tau": [[v] for v in np.clip(12 * np.cos(np.pi * time / duration), -10, 10)], "messages": [],
     }
 

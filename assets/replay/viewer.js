@@ -14,6 +14,10 @@
         const times = payload.time;
         const start = times[0];
         const end = times[times.length - 1];
+        // |x~| per frame: the payload's, else the distance between the two paths.
+        const tipErrors = payload.tip_error || (payload.tip_desired
+            ? payload.tip_actual.map((p, i) => Math.hypot(...p.map((v, k) => v - payload.tip_desired[i][k])))
+            : null);
         const NEAR_LIMIT = 0.02; // of the joint's range
         const COLOURS = {
             background: 0xf3f4f6,
@@ -79,7 +83,7 @@
                 q: interpolated(payload.q, frame),
                 actual: interpolated(payload.tip_actual, frame),
                 desired: interpolated(payload.tip_desired, frame),
-                error: payload.tip_error ? interpolated(payload.tip_error, frame) : null,
+                error: interpolated(tipErrors, frame),
                 tau: interpolated(payload.tau, frame),
             };
         }
@@ -432,12 +436,13 @@
             ui.scrubber.addEventListener('input', () => { pause(); showTime(Number(ui.scrubber.value)); });
             ui.speed.addEventListener('change', () => setSpeed(Number(ui.speed.value)));
             window.addEventListener('keydown', event => {
-                if (event.code !== 'Space' || event.target.tagName === 'SELECT') return;
+                // Space on a focused control is that control's own key.
+                if (event.code !== 'Space' || ['BUTTON', 'SELECT', 'SUMMARY'].includes(event.target.tagName)) return;
                 event.preventDefault();
                 state.playing ? pause() : play();
             });
             if (!payload.tip_desired) document.getElementById('legend-desired').hidden = true;
-            if (!payload.tip_error && !payload.tip_desired) ui.error.parentElement.hidden = true;
+            if (!tipErrors) ui.error.parentElement.hidden = true;
         }
 
         function buildJointList() {
@@ -471,12 +476,6 @@
             document.getElementById('messages').hidden = false;
         }
 
-        function errorAt(sample) {
-            if (sample.error != null) return sample.error;
-            if (!sample.desired) return null;
-            return Math.hypot(...sample.actual.map((v, k) => v - sample.desired[k]));
-        }
-
         // Tracking errors run from micrometres to centimetres: each in a unit that shows its digits.
         function lengthUnit(metres) {
             const size = Math.abs(metres);
@@ -493,8 +492,7 @@
         function updatePage(sample) {
             ui.scrubber.value = state.time;
             ui.time.textContent = formatTime(state.time);
-            const error = errorAt(sample);
-            ui.error.textContent = error == null ? '–' : formatLength(error);
+            ui.error.textContent = sample.error == null ? '–' : formatLength(sample.error);
             const flags = jointFlags(sample.q, sample.tau);
             payload.joints.forEach((joint, k) => {
                 const entry = ui.joints[k];
@@ -528,7 +526,8 @@
 
         function tick(now) {
             if (!state.playing) return;
-            const elapsed = (now - state.lastTick) / 1000;
+            // A frame's timestamp is when the frame began: it may precede the play() that asked for it.
+            const elapsed = Math.max(0, now - state.lastTick) / 1000;
             state.lastTick = now;
             showTime(state.time + state.speed * elapsed);
             if (state.time >= end) pause();
@@ -563,17 +562,14 @@
             const canvas = document.getElementById('plot');
             const panel = document.getElementById('plot-panel');
             const context = canvas.getContext('2d');
-            const errors = payload.tip_error || (payload.tip_desired
-                ? payload.tip_actual.map((p, i) => Math.hypot(...p.map((v, k) => v - payload.tip_desired[i][k])))
-                : null);
             const torques = payload.tau;
             // Torques against their limits when every joint has one: the +-1 lines are then every
             // joint's +-tau_max, and a wrist's saturation shows as plainly as a shoulder's.
             const normalised = torques && payload.joints.every(j => j.tau_max);
             const charts = [];
-            if (errors) {
-                const unit = lengthUnit(errors.reduce((a, b) => Math.max(a, b), 0));
-                charts.push({ label: `|x̃| (${unit.name})`, series: [errors.map(e => unit.scale * e)], colours: [SERIES[0]], floor: 0 });
+            if (tipErrors) {
+                const unit = lengthUnit(tipErrors.reduce((a, b) => Math.max(a, b), 0));
+                charts.push({ label: `|x̃| (${unit.name})`, series: [tipErrors.map(e => unit.scale * e)], colours: [SERIES[0]], floor: 0 });
             }
             if (torques) {
                 const columns = payload.joints.map((joint, k) =>
