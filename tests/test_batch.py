@@ -1,0 +1,90 @@
+"""`robofmu simulate --batch`: one process runs many lines of one system and gives, line by line, the
+summaries separate `robofmu simulate --json` processes give (all but the wall-clock figures), with
+each line's key; a line that cannot run is a line with its key and the error, and the runs after it
+do not notice; and the process's memory stays flat over 10^5 runs.
+"""
+
+import json
+import subprocess
+
+import pytest
+
+# The wall-clock figures, which differ from run to run.
+TIMING = {"wall_seconds", "steps_per_second", "inside_fmus_share"}
+
+LINES = [
+    {"key": "default", "stop": 0.5},
+    {"key": "gamma", "set": {"PiDrive.gamma[1]": 40, "PiDrive.limit_torque": True}, "stop": 0.5},
+    {"key": "refused", "set": {"PiDrive.kp[1]": -1.0}, "stop": 0.5},
+    {"key": "wildcard", "set": {"PiDrive.gamma[*]": 1000}, "stop": 0.5},
+    {"key": 7, "set": ["Rmrc.K[1]=5"], "stop": 0.5, "master": "jacobi", "settle": 0.25},
+    {"key": "again", "stop": 0.5},
+]
+
+
+@pytest.fixture(scope="module")
+def system(exported):
+    return exported("cicese_2dof", "planar-xz").systems["System"]
+
+
+def separately(robofmu, system, line):
+    """What one `robofmu simulate --json` process gives for `line`: its summary, or its error."""
+    command = [str(robofmu), "simulate", str(system), "--json", "--master", line.get("master", "gauss-seidel")]
+    for name in ("stop", "settle"):
+        if name in line:
+            command += [f"--{name}", str(line[name])]
+    settings = line.get("set", [])
+    if isinstance(settings, dict):
+        settings = [f"{name}={json.dumps(value)}" for name, value in settings.items()]
+    for setting in settings:
+        command += ["--set", setting]
+    result = subprocess.run(command, capture_output=True, text=True)
+    if result.stdout.strip():
+        return json.loads(result.stdout)
+    return {"error": result.stderr.strip().splitlines()[-1].removeprefix("robofmu: error: ")}
+
+
+def without_timing(summary):
+    return {name: value for name, value in summary.items() if name not in TIMING}
+
+
+def test_a_batch_gives_what_a_process_per_run_gives(robofmu, system, tmp_path):
+    # "PiDrive.gamma[*]" is a study's wildcard, not a variable: that line is refused by name.
+    runs = tmp_path / "runs.jsonl"
+    runs.write_text("".join(json.dumps(line) + "\n" for line in LINES) + "\nnot json\n")
+    batch = subprocess.run([str(robofmu), "simulate", str(system), "--batch", str(runs)], capture_output=True,
+                           text=True)
+    assert batch.returncode == 0, batch.stderr
+    answers = [json.loads(line) for line in batch.stdout.splitlines()]
+    assert len(answers) == len(LINES) + 1
+    for line, answer in zip(LINES, answers):
+        assert answer.pop("key") == line["key"]
+        expected = separately(robofmu, system, line)
+        if "error" in expected:
+            assert answer == expected, line
+        else:
+            assert without_timing(answer) == without_timing(expected), line
+    assert "kp[1] = -1" in answers[2]["error"]
+    assert "unknown variable" in answers[3]["error"] or "no variable" in answers[3]["error"], answers[3]
+    assert answers[-1] == {"error": "line 8: not JSON: expected ident at line 1 column 2"}
+
+
+def rss_kib(pid):
+    with open(f"/proc/{pid}/status") as status:
+        return next(int(line.split()[1]) for line in status if line.startswith("VmRSS:"))
+
+
+def test_memory_stays_flat_over_a_hundred_thousand_runs(robofmu, system):
+    process = subprocess.Popen([str(robofmu), "simulate", str(system), "--batch", "-", "--stop", "0.001"],
+                               stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1)
+    rss = {}
+    for k in range(100_000):
+        process.stdin.write(f'{{"key": {k}, "set": {{"Manipulator.payload_mass": {k % 7 * 0.1}}}}}\n')
+        process.stdin.flush()
+        answer = json.loads(process.stdout.readline())
+        assert answer["key"] == k and answer["failure"] is None, answer
+        if k + 1 in (10_000, 100_000):
+            rss[k + 1] = rss_kib(process.pid)
+    process.stdin.close()
+    assert process.wait() == 0
+    assert rss[100_000] - rss[10_000] < 1024, f"the resident set grew from {rss[10_000]} to {rss[100_000]} KiB"
