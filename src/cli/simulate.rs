@@ -3,13 +3,15 @@
 use super::animate::write_page;
 use super::progress_bar::with_progress;
 use super::{USAGE_ERROR, fail};
-use robofmu::design::read_design;
 use robofmu::contract::DesignFile;
-use robofmu::master::{Batch, BatchRun, Extremes, Report, Request, Scheme, SimulateError, plot, result_line, simulate};
+use robofmu::design::read_design;
+use robofmu::master::{
+    Batch, BatchRun, Extremes, Report, Request, Scheme, SimulateError, plot, result_line, simulate,
+};
 use robofmu::progress::Silent;
+use robofmu::replay::{FRAME_RATE, ReplayRequest, RunTable, replay, robot_of_run};
 use std::collections::HashMap;
 use std::io::{BufRead, Write};
-use robofmu::replay::{FRAME_RATE, ReplayRequest, RunTable, replay, robot_of_run};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -215,7 +217,8 @@ fn run_batch(args: &SimulateArgs, runs: &Path) -> ExitCode {
         let key = serde_json::from_str::<serde_json::Value>(&line)
             .ok()
             .and_then(|v| v.get("key").cloned());
-        let result = BatchRun::parse(&line, k + 1).and_then(|run| batch_run(args, &mut batch, &run, &mut designs));
+        let result =
+            BatchRun::parse(&line, k + 1).and_then(|run| batch_run(args, &mut batch, &run, &mut designs));
         let printed = writeln!(out, "{}", result_line(key.as_ref(), result)).and_then(|()| out.flush());
         if printed.is_err() {
             // The reader went away (e.g. a closed pipe): nothing more to say to anyone.

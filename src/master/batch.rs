@@ -13,8 +13,8 @@ use super::run::Scheme;
 use super::system::{LoadedSystem, load_system};
 use super::{Report, Request, SimulateError, log_capture, run_instances};
 use crate::progress::Progress;
-use std::path::Path;
 use serde_json::{Map, Value, json};
+use std::path::Path;
 use std::path::PathBuf;
 
 /// A system loaded once for many runs, and the instances the last run left.
@@ -36,10 +36,12 @@ impl Batch {
     /// One run (`request.system` names the system in messages).
     pub fn run(&mut self, request: &Request, progress: &mut dyn Progress) -> Result<Report, SimulateError> {
         log_capture::install();
-        let reset = self
-            .idle
-            .take()
-            .and_then(|mut components| components.iter_mut().all(|c| c.reset().is_ok()).then_some(components));
+        let reset = self.idle.take().and_then(|mut components| {
+            components
+                .iter_mut()
+                .all(|c| c.reset().is_ok())
+                .then_some(components)
+        });
         let mut components = match reset {
             Some(components) => components,
             None => self.system.instantiate()?,
@@ -80,7 +82,10 @@ impl BatchRun {
             Err(e) => return Err(format!("{at}: not JSON: {e}")),
         };
         if let Some(unknown) = object.keys().find(|k| !FIELDS.contains(&k.as_str())) {
-            return Err(format!("{at}: unknown field '{unknown}'; a line may hold {}", FIELDS.join(", ")));
+            return Err(format!(
+                "{at}: unknown field '{unknown}'; a line may hold {}",
+                FIELDS.join(", ")
+            ));
         }
         let number = |name: &str| -> Result<Option<f64>, String> {
             match object.get(name) {
@@ -96,18 +101,24 @@ impl BatchRun {
                 .map(|(name, value)| match value {
                     Value::Number(n) => Ok(format!("{name}={n}")),
                     Value::Bool(b) => Ok(format!("{name}={b}")),
-                    other => Err(format!("{at}: set '{name}' is {other}, not a number or a Boolean")),
+                    other => Err(format!(
+                        "{at}: set '{name}' is {other}, not a number or a Boolean"
+                    )),
                 })
                 .collect::<Result<_, _>>()?,
             Some(Value::Array(items)) => items
                 .iter()
                 .map(|item| {
-                    item.as_str()
-                        .map(str::to_owned)
-                        .ok_or_else(|| format!("{at}: set holds {item}, not a \"COMPONENT.VARIABLE=VALUE\" string"))
+                    item.as_str().map(str::to_owned).ok_or_else(|| {
+                        format!("{at}: set holds {item}, not a \"COMPONENT.VARIABLE=VALUE\" string")
+                    })
                 })
                 .collect::<Result<_, _>>()?,
-            Some(other) => return Err(format!("{at}: 'set' is {other}: give an object of values or a list of settings")),
+            Some(other) => {
+                return Err(format!(
+                    "{at}: 'set' is {other}: give an object of values or a list of settings"
+                ));
+            }
         };
         let scheme = match object.get("master").and_then(Value::as_str) {
             None => None,

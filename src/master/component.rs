@@ -285,9 +285,7 @@ impl Component {
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
         match &mut self.instance {
-            Instance::Fmi2(instance) => {
-                fmi2_returned(instance.set_integer(vrs, values), "fmi2SetInteger")
-            }
+            Instance::Fmi2(instance) => fmi2_returned(instance.set_integer(vrs, values), "fmi2SetInteger"),
             Instance::Fmi3(instance) => {
                 log_capture::calling(self.log_slot);
                 fmi3_returned(instance.set_int32(vrs, values), "fmi3SetInt32")
@@ -297,9 +295,7 @@ impl Component {
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
         match &mut self.instance {
-            Instance::Fmi2(instance) => {
-                fmi2_returned(instance.set_boolean(vrs, values), "fmi2SetBoolean")
-            }
+            Instance::Fmi2(instance) => fmi2_returned(instance.set_boolean(vrs, values), "fmi2SetBoolean"),
             Instance::Fmi3(instance) => {
                 log_capture::calling(self.log_slot);
                 fmi3_returned(instance.set_boolean(vrs, values), "fmi3SetBoolean")

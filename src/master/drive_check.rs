@@ -166,11 +166,19 @@ pub fn step_limit_violation(
         .chain([step, scheme as u8 as f64])
         .collect();
     if let Some((values, verdict)) = &memo.last
-        && values.iter().map(|v| v.to_bits()).eq(checked.iter().map(|v| v.to_bits()))
+        && values
+            .iter()
+            .map(|v| v.to_bits())
+            .eq(checked.iter().map(|v| v.to_bits()))
     {
         return Ok(verdict.clone());
     }
-    let verdict = violation(&mut robot, step, scheme, [&q, &armature, &viscous, &kp, &ki, &gamma]);
+    let verdict = violation(
+        &mut robot,
+        step,
+        scheme,
+        [&q, &armature, &viscous, &kp, &ki, &gamma],
+    );
     memo.last = Some((checked, verdict.clone()));
     Ok(verdict)
 }

@@ -5,12 +5,12 @@
 
 use super::SimulateError;
 use super::component::{Component, Fmu};
-use std::sync::Arc;
 use crate::ssp::{
     MappedParameter, MappingSource, ParameterBinding, ParameterValues, SSD_FILE, SystemDescription,
     UnitDefinition, map_parameters, read_parameter_mapping, read_parameter_set, read_system,
 };
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// One binding's parameters under the names they set.
 pub struct BoundValues {
