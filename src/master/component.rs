@@ -60,7 +60,7 @@ enum Instance {
 
 enum Import {
     Fmi2(Fmi2Import),
-    Fmi3 { import: Fmi3Import, layout: Layout },
+    Fmi3 { import: Box<Fmi3Import>, layout: Layout },
 }
 
 /// An FMU imported once (extracted, its library loaded, its description read), from
@@ -171,6 +171,7 @@ impl Fmu {
             let (import, root) = import_fmi3(fmu, &at)?;
             let directory = fmi::traits::FmiImport::archive_path(&import).to_owned();
             let (model, layout) = parse_fmi3(&root, &at)?;
+            let import = Box::new(import);
             (model, directory, Import::Fmi3 { import, layout })
         } else if version.starts_with("2.") {
             let import: Fmi2Import = fmi::import::from_path(fmu).map_err(|e| load_error(&at, e))?;
