@@ -59,7 +59,7 @@ enum Instance {
 }
 
 enum Import {
-    Fmi2(Fmi2Import),
+    Fmi2(Box<Fmi2Import>),
     Fmi3 { import: Box<Fmi3Import>, layout: Layout },
 }
 
@@ -177,7 +177,7 @@ impl Fmu {
             let import: Fmi2Import = fmi::import::from_path(fmu).map_err(|e| load_error(&at, e))?;
             let directory = fmi::traits::FmiImport::archive_path(&import).to_owned();
             let model = parse_fmi2(&read_description(&directory, &at)?, &at)?;
-            (model, directory, Import::Fmi2(import))
+            (model, directory, Import::Fmi2(Box::new(import)))
         } else {
             return Err(format!(
                 "{at}: the FMU is FMI {version}; this master runs FMI 2.0 and 3.0 Co-Simulation FMUs"
