@@ -60,7 +60,10 @@ enum Instance {
 
 enum Import {
     Fmi2(Box<Fmi2Import>),
-    Fmi3 { import: Box<Fmi3Import>, layout: Layout },
+    Fmi3 {
+        import: Box<Fmi3Import>,
+        layout: Box<Layout>,
+    },
 }
 
 /// An FMU imported once (extracted, its library loaded, its description read), from
@@ -171,7 +174,7 @@ impl Fmu {
             let (import, root) = import_fmi3(fmu, &at)?;
             let directory = fmi::traits::FmiImport::archive_path(&import).to_owned();
             let (model, layout) = parse_fmi3(&root, &at)?;
-            let import = Box::new(import);
+            let (import, layout) = (Box::new(import), Box::new(layout));
             (model, directory, Import::Fmi3 { import, layout })
         } else if version.starts_with("2.") {
             let import: Fmi2Import = fmi::import::from_path(fmu).map_err(|e| load_error(&at, e))?;
@@ -206,7 +209,7 @@ impl Component {
                 let instance = import
                     .instantiate_cs(name, false, true, false, false, &[])
                     .map_err(|e| instantiate_error(at, name, "fmi3InstantiateCoSimulation", e))?;
-                let instance = Instance::Fmi3(Box::new(Fmi3Instance::new(instance, layout.clone())));
+                let instance = Instance::Fmi3(Box::new(Fmi3Instance::new(instance, Layout::clone(layout))));
                 (&FMI3_CALLS, instance)
             }
             Import::Fmi2(import) => {
