@@ -6,6 +6,7 @@ pub mod cli;
 pub mod counting_allocator;
 pub mod fmu;
 pub mod fuzz_settings;
+pub mod random_chain;
 
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
@@ -66,9 +67,10 @@ pub fn library_of_this_build() -> PathBuf {
 }
 
 /// Every robot the identities are checked on, with a name for messages; the PUMA 560
-/// with its drive trains (armature on M's diagonal).
+/// with its drive trains (armature on M's diagonal), and a chain of 12 joints about
+/// random axes (no joint about a coordinate axis, no placement a coordinate turn).
 pub fn robots() -> Vec<(&'static str, Robot)> {
-    [
+    let mut robots: Vec<_> = [
         ("cicese_2dof", "robots/cicese_2dof.urdf", None),
         ("puma560", "robots/puma560.urdf", None),
         ("ur5", "robots/ur5.urdf", None),
@@ -77,7 +79,10 @@ pub fn robots() -> Vec<(&'static str, Robot)> {
     ]
     .into_iter()
     .map(|(name, path, tip)| (name, Robot::load(repo_path(path), tip).unwrap()))
-    .collect()
+    .collect();
+    let chain = random_chain::random_chain(12, 12);
+    robots.push(("random_chain", Robot::from_urdf_str(&chain, None).unwrap()));
+    robots
 }
 
 pub struct States {
