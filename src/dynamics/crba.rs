@@ -1,3 +1,4 @@
+use super::world_bodies;
 use crate::model::{Joint, Robot};
 use crate::spatial::{Force, Inertia, Motion, Transform, Turn};
 use crate::workspace::Workspace;
@@ -15,9 +16,15 @@ use nalgebra::{DMatrix, Vector3};
 /// with e_k x h, and S_i . F is entry k of the moment. Joint transforms whose
 /// rotations are turns about coordinate axes act on inertias and forces through
 /// two coordinates at a time.
+///
+/// Chains of more than 8 joints (`LOCAL_MAX_JOINTS`) take the world-frame pass instead
+/// (Pinocchio's WORLD), whose O(n^2) part is one product per entry.
 pub fn crba<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64]) -> &'w DMatrix<f64> {
     assert_eq!(q.len(), robot.dof(), "q has one entry per joint");
     let n = robot.dof();
+    if n > LOCAL_MAX_JOINTS {
+        return world_crba(robot, ws, q);
+    }
     let m = ws.mass_matrix.as_mut_slice();
     let forces = &mut ws.composite_forces[..n];
     if n == 0 {
@@ -62,6 +69,37 @@ pub fn crba<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64]) -> &'w DMatrix<
             m[c] = entry;
             m[c * n] = entry;
         }
+    }
+    &ws.mass_matrix
+}
+
+/// The longest chain [`crba`] computes in the joint frames. The local pass carries each
+/// column F_c through every joint frame up the chain, O(n^2) transforms, against the world
+/// pass's O(n) forward kinematics and world inertias: on chains about random axes (BENCHMARKS.md,
+/// "Cost against chain size") the two take the same time at 6 joints and the world pass 0.8
+/// of the local one at 12; on the UR5 and the Panda (coordinate axes) the local pass 0.7 of
+/// the world one.
+const LOCAL_MAX_JOINTS: usize = 8;
+
+/// CRBA in the world frame (Pinocchio's WORLD): M_ij = S_i . F_j for i <= j, with
+/// F_j = I^c_j S_j and I^c_j = sum_{k>=j} I_k the world inertia of everything joint j
+/// moves. The forward kinematics costs O(n), but each entry is one product of a motion
+/// and a force, where the local pass carries each column through every joint frame up
+/// the chain: the cheaper O(n^2) part for long chains.
+fn world_crba<'w>(robot: &Robot, ws: &'w mut Workspace, q: &[f64]) -> &'w DMatrix<f64> {
+    let n = robot.dof();
+    world_bodies(robot, ws, q);
+    let m = ws.mass_matrix.as_mut_slice();
+    let mut composite = Inertia::ZERO;
+    for j in (0..n).rev() {
+        composite += ws.inertias[j];
+        let f = composite.mul_motion(&ws.axes[j]);
+        for (i, s) in ws.axes[..j].iter().enumerate() {
+            let entry = s.dot(&f);
+            m[j * n + i] = entry;
+            m[i * n + j] = entry;
+        }
+        m[j * n + j] = ws.axes[j].dot(&f) + robot.joints[j].drive.armature;
     }
     &ws.mass_matrix
 }

@@ -2,7 +2,8 @@
 //! ch. 5-7). RNEA, ABA, the Coriolis matrix and gravity work in the world (root link)
 //! frame, so that composite quantities add without frame changes (Pinocchio's WORLD
 //! convention); CRBA works in the joint frames (Pinocchio's LOCAL), where joints about
-//! a coordinate axis make its products a few entries.
+//! a coordinate axis make its products a few entries, and on chains of more than 8
+//! joints in the world frame, whose cost per entry of M is lower.
 
 mod aba;
 mod checked_robot;
