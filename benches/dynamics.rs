@@ -4,7 +4,13 @@
 //! so that scripts/bench times Pinocchio on exactly the same inputs.
 //!
 //! ROBOFMU_BENCH_ROBOTS="name=urdf@tip;..." picks the robots
-//! (default: ur5=robots/ur5.urdf@tool0).
+//! (default: ur5=robots/ur5.urdf@tool0). ROBOFMU_BENCH_CHAINS="2,6,..." adds the seeded
+//! chains of tests/common/random_chain.rs with those numbers of joints, as robots
+//! `chain<n>`, their URDFs written beside the states (chain<n>.urdf).
+
+mod common;
+#[path = "../tests/common/random_chain.rs"]
+mod random_chain;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use rand::rngs::StdRng;
@@ -71,17 +77,17 @@ fn write_states(name: &str, urdf: &Path, robot: &Robot, states: &[State]) {
             .collect();
         let _ = writeln!(text, "state {}", values.join(" "));
     }
-    // Where scripts/bench's Pinocchio side reads them: the target directory cargo uses.
-    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let target =
-        std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| manifest.join("target"), |t| manifest.join(t));
-    let dir = target.join("bench");
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join(format!("states_{name}.txt")), text).unwrap();
+    // Where scripts/bench's Pinocchio side reads them.
+    std::fs::write(common::output_dir().join(format!("states_{name}.txt")), text).unwrap();
 }
 
 fn robots() -> Vec<(String, PathBuf, String)> {
     let spec = std::env::var("ROBOFMU_BENCH_ROBOTS").unwrap_or_else(|_| "ur5=robots/ur5.urdf@tool0".into());
+    let chains = common::chain_sizes().into_iter().map(|joints| {
+        let urdf = common::output_dir().join(format!("chain{joints}.urdf"));
+        std::fs::write(&urdf, random_chain::random_chain(joints, joints as u64)).unwrap();
+        (format!("chain{joints}"), urdf, "tool".to_owned())
+    });
     spec.split(';')
         .filter(|entry| !entry.trim().is_empty())
         .map(|entry| {
@@ -97,6 +103,7 @@ fn robots() -> Vec<(String, PathBuf, String)> {
                 tip.trim().to_owned(),
             )
         })
+        .chain(chains)
         .collect()
 }
 

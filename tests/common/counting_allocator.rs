@@ -2,6 +2,8 @@
 //! zero-allocation and memory tests: `#[global_allocator] static GLOBAL: Counting =
 //! Counting;` in the test binary.
 
+#![allow(dead_code)]
+
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -14,6 +16,11 @@ static PEAK: AtomicUsize = AtomicUsize::new(0);
 /// Allocations (and reallocations) so far in this process.
 pub fn allocations() -> usize {
     ALLOCATIONS.load(Ordering::SeqCst)
+}
+
+/// The heap bytes held now.
+pub fn held_bytes() -> usize {
+    HELD.load(Ordering::SeqCst)
 }
 
 /// Starts a new peak: from now on, [`peak_bytes`] is the most held at once.
