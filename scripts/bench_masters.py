@@ -32,7 +32,7 @@ ROBOTS = [("cicese_2dof", "planar-xz"), ("puma560", "pose"), ("ur5", "pose")]
 
 def export(robofmu, robot, task, out_dir):
     command = [str(robofmu), "export", "--robot", str(ROBOTS_DIR / f"{robot}.urdf"), "--task", task,
-               "--out", str(out_dir)]
+               "--out", str(out_dir), "--name", robot, "--fmi", "2"]
     subprocess.run(command, check=True, capture_output=True)
     return out_dir / f"{robot}_System.ssp"
 
