@@ -1,4 +1,4 @@
-//! robofmu: operational-space control of industrial robots as FMI 2.0 (and 3.0)
+//! robofmu: operational-space control of industrial robots as FMI 2.0 and 3.0
 //! Co-Simulation units, built from the robot's URDF.
 //!
 //! The model ([`Robot`], immutable) and the algorithms' buffers ([`Workspace`],

@@ -10,7 +10,7 @@ use std::process::ExitCode;
 static ALLOCATOR: robofmu::master::allocation_count::CountingAllocator =
     robofmu::master::allocation_count::CountingAllocator;
 
-/// Operational-space control of industrial robots as FMI 2.0 Co-Simulation units,
+/// Operational-space control of industrial robots as FMI 2.0 and 3.0 Co-Simulation units,
 /// built from the robot's URDF.
 #[derive(Parser)]
 #[command(name = "robofmu", version, about)]
