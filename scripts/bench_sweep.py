@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
 """Throughput of scripts/sweep.py on a LocalCluster, and what a Dask task costs beside a run.
 
-For 1 and 2 workers, each chunk run as one `robofmu simulate --batch` process and, side by side,
-as a process per run (as before the batch runner): the wall time of the study `--study` (default
-studies/cicese_payload.toml, 500 random payload draws of the planar arm's System, 8 s each), fresh
-results folder every time. Beside it, per run: the wall time of one run (a process per run: start,
-unzip, instantiate, simulate, JSON; a batch: the time between its lines), the part of it inside the
-simulation loop (simulate's own wall_seconds), and per task the Dask overhead: the round trip of an
-empty task (scheduling, two messages) and the pickle size and time of a chunk of result rows.
+For 1 and 2 workers, the study `--study` (default studies/cicese_payload.toml, 500 random payload
+draws of the planar arm's System, 8 s each) three ways, side by side, each from a cold start and a
+fresh results folder: a process per run unpacking its system (ROBOFMU_CACHE=off: as before the
+batch runner), a process per run with the shared unpack cache, and one `robofmu simulate --batch`
+process per worker that every chunk goes to. Beside it, per run: the wall time of one run (a
+process per run: start, unpack, instantiate, simulate, JSON; a batch: the time between its lines),
+the part of it inside the simulation loop (simulate's own wall_seconds), and per task the Dask
+overhead: the round trip of an empty task (scheduling, two messages) and the pickle size and time
+of a chunk of result rows.
 
     cargo build --release
     .venv/bin/python scripts/bench_sweep.py [--study studies/cicese_payload.toml] [--chunk 20]
@@ -16,6 +18,7 @@ Prints a markdown table for BENCHMARKS.md.
 """
 
 import argparse
+import os
 import json
 import pickle
 import statistics
@@ -27,6 +30,14 @@ from pathlib import Path
 
 from robofmu_scripts import REPO_ROOT, ROBOFMU
 from robofmu_scripts.study import Study, read_results, run_study
+
+# How chunks are run: (one batch process per worker, the shared unpack cache).
+MODES = {
+    "a process per run, unpacking its system": (False, False),
+    "a process per run, the shared unpack cache": (False, True),
+    "one batch process per worker": (True, True),
+}
+
 
 def nothing():
     return None
@@ -62,13 +73,16 @@ def main(argv=None):
             cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0")
             with Client(cluster) as client:
                 client.run(nothing)  # workers up before the clock starts
-                for batch in (False, True):
-                    out = work / f"out{workers}{batch}"
+                for mode, (batch, cache) in MODES.items():
+                    out = work / f"out{workers}{batch}{cache}"
+                    # Each mode starts cold: a process per run unpacking everything itself, as
+                    # before the cache, or a new cache folder.
+                    client.run(os.environ.__setitem__, "ROBOFMU_CACHE", str(work / f"cache{workers}") if cache else "off")
                     started = time.perf_counter()
                     run_study(study, out, client, args.robofmu, args.chunk, progress=False, batch=batch)
                     elapsed = time.perf_counter() - started
                     results = read_results(out)
-                    rows[workers, batch] = (elapsed, runs / elapsed, statistics.median(results["run_seconds"]))
+                    rows[workers, mode] = (elapsed, runs / elapsed, statistics.median(results["run_seconds"]))
                 if workers == 1:
                     trips = []
                     for _ in range(200):
@@ -84,11 +98,11 @@ def main(argv=None):
             cluster.close()
 
     print(f"{args.study.name}: {runs} runs, {args.chunk} runs per task\n")
-    print("| workers | chunk run as | study wall time | runs/s | median wall time of one run | batch speed-up |")
+    print("| workers | runs made by | study wall time | runs/s | median wall time of one run | speed-up |")
     print("| ---: | --- | ---: | ---: | ---: | ---: |")
-    for (workers, batch), (elapsed, rate, run) in rows.items():
-        speedup = f"{rows[workers, False][0] / elapsed:.2f}" if batch else ""
-        mode = "one batch process" if batch else "a process per run"
+    first = next(iter(MODES))
+    for (workers, mode), (elapsed, rate, run) in rows.items():
+        speedup = f"{rows[workers, first][0] / elapsed:.2f}"
         print(f"| {workers} | {mode} | {elapsed:.1f} s | {rate:.1f} | {run * 1e3:.1f} ms | {speedup} |")
     print(f"\nsimulation loop inside one run: {loop_seconds * 1e3:.1f} ms (median); beside it, a run of one "
           f"batch process of {len(loops)} runs costs {beside * 1e3:.2f} ms ({beside / (beside + loop_seconds):.1%} "

@@ -5,9 +5,12 @@ do not notice; and the process's memory stays flat over 10^5 runs.
 """
 
 import json
+import os
 import subprocess
+import sys
 
 import pytest
+from robofmu_scripts.study import batch_process, run_batch
 
 # The wall-clock figures, which differ from run to run.
 TIMING = {"wall_seconds", "steps_per_second", "inside_fmus_share"}
@@ -88,3 +91,56 @@ def test_memory_stays_flat_over_a_hundred_thousand_runs(robofmu, system):
     process.stdin.close()
     assert process.wait() == 0
     assert rss[100_000] - rss[10_000] < 1024, f"the resident set grew from {rss[10_000]} to {rss[100_000]} KiB"
+
+
+def test_concurrent_processes_unpack_a_system_once_and_share_it(robofmu, system, tmp_path):
+    # Eight processes start at once on a cold cache: each either renames its own copy into place
+    # or finds another's; every one gives the same run, and one entry per archive remains
+    # (the .ssp and its four FMUs), with no private folder left behind.
+    cache = tmp_path / "cache"
+    command = [str(robofmu), "simulate", str(system), "--json", "--stop", "0.2"]
+    processes = [subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                  env={**os.environ, "ROBOFMU_CACHE": str(cache)}) for _ in range(8)]
+    outputs = [process.communicate() for process in processes]
+    assert all(process.returncode == 0 for process in processes), outputs
+    summaries = [without_timing(json.loads(stdout)) for stdout, _ in outputs]
+    assert all(summary == summaries[0] for summary in summaries)
+    assert sorted(p.name.startswith("v1-") for p in cache.iterdir()) == [True] * 5, list(cache.iterdir())
+    uncached = subprocess.run(command, capture_output=True, text=True, env={**os.environ, "ROBOFMU_CACHE": "off"})
+    assert without_timing(json.loads(uncached.stdout)) == summaries[0]
+
+
+def test_a_worker_keeps_its_batch_process_and_replaces_one_that_ended(robofmu, system, tmp_path):
+    runs = [(f"run{k}", {"Manipulator.payload_mass": 0.1 * k},
+             ["--set", f"Manipulator.payload_mass={0.1 * k}"]) for k in range(4)]
+    base = ["--stop", "0.1", "--json"]
+    first = run_batch(str(robofmu), str(system), base, runs[:2])
+    process = batch_process(str(robofmu), str(system), base)
+    second = run_batch(str(robofmu), str(system), base, runs[2:])
+    assert batch_process(str(robofmu), str(system), base) is process, "a second chunk starts no process"
+    assert [row["key"] for row in first + second] == [key for key, _, _ in runs]
+    assert all(row["reason"] is None for row in first + second), first + second
+    process.process.kill()
+    process.process.wait()
+    again = run_batch(str(robofmu), str(system), base, runs[:2])
+    assert [row["reason"] for row in again] == [None, None]
+    assert [row["ultimate_position_error"] for row in again] == [row["ultimate_position_error"] for row in first]
+
+
+def test_a_batch_process_that_dies_mid_chunk_costs_only_the_run_it_was_on(tmp_path):
+    # A stand-in for a batch process whose third-party FMU crashes on its second run of a process.
+    dies = tmp_path / "robofmu"
+    dies.write_text(f"""#!{sys.executable}
+import json, sys
+for k, line in enumerate(sys.stdin):
+    if k == 1:
+        sys.exit("robofmu: error: component 'Plant' crashed")
+    print(json.dumps({{"key": json.loads(line)["key"], "failure": None}}), flush=True)
+""")
+    dies.chmod(0o755)
+    runs = [(f"run{k}", {}, []) for k in range(5)]
+    rows = run_batch(str(dies), "system.ssp", [], runs)
+    assert [row["key"] for row in rows] == [key for key, _, _ in runs]
+    reasons = [row["reason"] for row in rows]
+    assert reasons[0] is None and reasons[2] is None and reasons[4] is None, reasons
+    assert reasons[1] == reasons[3] == "robofmu simulate --batch exited 1: component 'Plant' crashed", reasons

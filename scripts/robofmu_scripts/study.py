@@ -47,6 +47,7 @@ when the system or design has one (they hold for the design's own gains), c_cert
 are NaN.
 """
 
+import collections
 import difflib
 import hashlib
 import itertools
@@ -322,35 +323,94 @@ def run_each(robofmu, system, base, runs):
     return rows
 
 
+class BatchProcess:
+    """One `robofmu simulate SYSTEM --batch -` kept running: a chunk's runs are written to it and
+    their summaries read back, in order. A worker keeps one per system and thread (`batch_process`),
+    so the system is loaded once per worker, not once per chunk."""
+
+    def __init__(self, robofmu, system, base):
+        # A batch prints every run's --json summary itself.
+        command = [robofmu, "simulate", system, "--batch", "-", *(a for a in base if a != "--json")]
+        self.process = subprocess.Popen(command, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                        stderr=subprocess.PIPE, text=True, bufsize=1)
+        # Lines written and not yet answered: a process left with some (a chunk given up half way)
+        # would answer the next chunk with the last one's runs, so it is not used again.
+        self.unanswered = 0
+        # Drained all along (warnings over many chunks would fill the pipe); the last lines tell
+        # why the process ended, should it end early.
+        self.stderr = collections.deque(maxlen=200)
+        self.drain = threading.Thread(target=self.stderr.extend, args=(self.process.stderr,), daemon=True)
+        self.drain.start()
+
+    def usable(self):
+        return self.process.poll() is None and self.unanswered == 0
+
+    def answers(self, lines):
+        """Writes `lines` and yields one answer per line while the process gives them."""
+        # Fed from a thread, so that a long chunk never fills a pipe both ends wait on.
+        def feed():
+            try:
+                self.process.stdin.write(lines)
+                self.process.stdin.flush()
+            except (BrokenPipeError, ValueError):
+                pass  # the process ended; the lines it did not answer are reported
+        self.unanswered += lines.count("\n")
+        feeder = threading.Thread(target=feed)
+        feeder.start()
+        try:
+            while self.unanswered:
+                line = self.process.stdout.readline()
+                if not line:
+                    return
+                self.unanswered -= 1
+                yield json.loads(line)
+        finally:
+            feeder.join()
+
+    def reason(self):
+        """Why the process ended before answering every run."""
+        self.process.stdin.close()
+        self.process.wait()
+        self.drain.join(timeout=10)
+        return f"robofmu simulate --batch exited {self.process.returncode}: {error_of(''.join(self.stderr))}"
+
+
+_processes = {}
+
+
+def batch_process(robofmu, system, base):
+    """This thread's running batch process of the system, started if need be."""
+    key = (robofmu, system, tuple(base), threading.get_ident())
+    process = _processes.get(key)
+    if process is None or not process.usable():
+        if process is not None:
+            process.process.kill()
+        process = _processes[key] = BatchProcess(robofmu, system, base)
+    return process
+
+
 def run_batch(robofmu, system, base, runs):
-    """Runs a chunk of (key, values, settings) through `robofmu simulate --batch -`: one process
-    loads the system once for every run. Should the process end early (a crash in a third-party
-    FMU), the run it was on gets the reason and a new process goes on with the rest."""
+    """Runs a chunk of (key, values, settings) through the worker's `robofmu simulate --batch -`
+    process, which loaded the system once for every chunk. Should the process end early (a crash
+    in a third-party FMU), the run it was on gets the reason and a new process goes on with the
+    rest."""
     rows = []
     while len(rows) < len(runs):
         rest = runs[len(rows):]
         lines = "".join(json.dumps({"key": key, "set": settings[1::2]}) + "\n" for key, _, settings in rest)
-        # A batch prints every run's --json summary itself.
-        command = [robofmu, "simulate", system, "--batch", "-", *(a for a in base if a != "--json")]
-        process = subprocess.Popen(command, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                   text=True)
-        # Runs are fed from a thread, so that a long chunk never fills a pipe both ends wait on.
-        feeder = threading.Thread(target=lambda: (process.stdin.write(lines), process.stdin.close()))
-        feeder.start()
+        process = batch_process(robofmu, system, base)
         started = time.perf_counter()
-        for (key, values, _), line in zip(rest, process.stdout):
-            answer = json.loads(line)
+        for (key, values, _), answer in zip(rest, process.answers(lines)):
+            if answer.get("key") != key:
+                process.process.kill()
+                raise RuntimeError(f"robofmu simulate --batch answered run {answer.get('key')!r} for run {key!r}")
             summary = None if "error" in answer else answer
             now = time.perf_counter()
             rows.append(row_of(key, values, summary, answer.get("error"), now - started))
             started = now
-        stderr = process.stderr.read()
-        process.wait()
-        feeder.join()
         if len(rows) < len(runs):
             key, values, _ = runs[len(rows)]
-            reason = f"robofmu simulate --batch exited {process.returncode}: {error_of(stderr)}"
-            rows.append(row_of(key, values, None, reason, time.perf_counter() - started))
+            rows.append(row_of(key, values, None, process.reason(), time.perf_counter() - started))
     return rows
 
 

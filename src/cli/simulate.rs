@@ -30,6 +30,10 @@ use std::process::ExitCode;
 /// output that is not finite stops the run with the component, the call, the time
 /// and the FMU's last log lines (exit code 1); what was computed until then is still
 /// written. For a system of robofmu's, the tracking result is printed.
+///
+/// An .ssp and its FMUs are unpacked once per content into a cache folder that
+/// concurrent runs share: $ROBOFMU_CACHE (off: unpack privately for each run), else
+/// $XDG_CACHE_HOME/robofmu, else ~/.cache/robofmu; entries unused for 30 days are deleted.
 #[derive(clap::Args, Debug)]
 pub struct SimulateArgs {
     /// The system: .ssp, a folder holding SystemStructure.ssd, or the .ssd.

@@ -8,7 +8,9 @@ use super::log_capture;
 use super::model::parse_fmi2;
 pub use super::model::{Model, ValueType};
 use super::model_fmi3::{Layout, parse_fmi3};
+use super::unpacked::unpack;
 use crate::contract::SETTINGS_FILE;
+use crate::xml_tree::parse_xml;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::{Fmi2Error, Fmi2Res};
@@ -167,19 +169,27 @@ impl Fmu {
     /// `shown` names the FMU in messages.
     pub fn load(name: &str, fmu: &Path, shown: &str) -> Result<Fmu, String> {
         let at = format!("component '{name}' ({shown})");
-        let version = fmi::import::peek_descr_path(fmu)
-            .map_err(|e| format!("{at}: cannot read the FMU's modelDescription.xml: {e}"))?
-            .fmi_version;
+        let unpacked = unpack(fmu, &at)?;
+        let xml = read_description(unpacked.path(), &at)?;
+        let root = parse_xml(&xml, &format!("{at}: modelDescription.xml"))?;
+        let version = root.attribute("fmiVersion").unwrap_or_default();
+        // Components of one FMU share its library, unless the FMU says they cannot.
+        let once_per_process = root
+            .child("CoSimulation")
+            .and_then(|c| c.attribute("canBeInstantiatedOnlyOncePerProcess"))
+            == Some("true");
+        let folder = unpacked.into_import_folder(once_per_process, &at)?;
         let (mut model, directory, import) = if version.starts_with("3.") {
-            let (import, root) = import_fmi3(fmu, &at)?;
+            let import = import_fmi3(folder, &root, &at)?;
             let directory = fmi::traits::FmiImport::archive_path(&import).to_owned();
             let (model, layout) = parse_fmi3(&root, &at)?;
             let (import, layout) = (Box::new(import), Box::new(layout));
             (model, directory, Import::Fmi3 { import, layout })
         } else if version.starts_with("2.") {
-            let import: Fmi2Import = fmi::import::from_path(fmu).map_err(|e| load_error(&at, e))?;
+            let import =
+                <Fmi2Import as fmi::traits::FmiImport>::new(folder, &xml).map_err(|e| load_error(&at, e))?;
             let directory = fmi::traits::FmiImport::archive_path(&import).to_owned();
-            let model = parse_fmi2(&read_description(&directory, &at)?, &at)?;
+            let model = parse_fmi2(&root, &at)?;
             (model, directory, Import::Fmi2(Box::new(import)))
         } else {
             return Err(format!(

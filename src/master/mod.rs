@@ -26,6 +26,7 @@ mod summary;
 mod system;
 mod torque_scale;
 mod tracking;
+mod unpacked;
 mod wiring;
 
 pub use batch::{Batch, BatchRun, result_line};

@@ -5,7 +5,7 @@
 
 use crate::contract::ExportSettings;
 use crate::ssp::{UnitDefinition, read_unit_definitions};
-use crate::xml_tree::{Element, parse_xml};
+use crate::xml_tree::Element;
 use std::collections::HashMap;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -71,8 +71,7 @@ impl Model {
 }
 
 /// The model of an FMI 2.0 description (`at` names the component in messages).
-pub fn parse_fmi2(xml: &str, at: &str) -> Result<Model, String> {
-    let root = parse_xml(xml, &format!("{at}: modelDescription.xml"))?;
+pub fn parse_fmi2(root: &Element, at: &str) -> Result<Model, String> {
     if root.child("CoSimulation").is_none() {
         return Err(format!("{at}: the FMU has no CoSimulation interface"));
     }
@@ -123,5 +122,5 @@ pub fn parse_fmi2(xml: &str, at: &str) -> Result<Model, String> {
                 .collect()
         });
     }
-    Model::new(variables, &root, at)
+    Model::new(variables, root, at)
 }

@@ -1,10 +1,11 @@
-//! Opening a system: an .ssp archive (extracted to a temporary folder), a folder
+//! Opening a system: an .ssp archive (unpacked once per content, `unpacked`), a folder
 //! holding SystemStructure.ssd, or the .ssd itself; its components loaded and
 //! instantiated, the values of their parameter bindings (.ssv files or inline) read
 //! and named through their prefixes and mappings (.ssm files or inline).
 
 use super::SimulateError;
 use super::component::{Component, Fmu};
+use super::unpacked::{Unpacked, unpack};
 use crate::ssp::{
     MappedParameter, MappingSource, ParameterBinding, ParameterValues, SSD_FILE, SystemDescription,
     UnitDefinition, map_parameters, read_parameter_mapping, read_parameter_set, read_system,
@@ -29,8 +30,8 @@ pub struct LoadedSystem {
     pub parameters: Vec<Vec<BoundValues>>,
     /// The bindings of the system itself (names `component.variable`).
     pub system_parameters: Vec<BoundValues>,
-    /// The extracted archive, deleted when the system is dropped (after the FMUs).
-    _extracted: Option<tempfile::TempDir>,
+    /// The unpacked archive, kept until the system is dropped (after the FMUs).
+    _unpacked: Option<Unpacked>,
 }
 
 impl LoadedSystem {
@@ -47,7 +48,7 @@ impl LoadedSystem {
 
 /// Where the system's files are, and how to name one of them in messages.
 struct Location {
-    extracted: Option<tempfile::TempDir>,
+    unpacked: Option<Unpacked>,
     /// The folder the .ssd's relative paths start from.
     base: PathBuf,
     ssd: PathBuf,
@@ -82,7 +83,7 @@ fn locate(path: &Path) -> Result<Location, SimulateError> {
     let shown = path.display().to_string();
     if path.is_dir() {
         return Ok(Location {
-            extracted: None,
+            unpacked: None,
             base: path.to_owned(),
             ssd: path.join(SSD_FILE),
             archive: None,
@@ -91,14 +92,14 @@ fn locate(path: &Path) -> Result<Location, SimulateError> {
     if path.extension().is_some_and(|e| e == "ssd") {
         let base = path.parent().map_or_else(|| PathBuf::from("."), Path::to_owned);
         return Ok(Location {
-            extracted: None,
+            unpacked: None,
             base,
             ssd: path.to_owned(),
             archive: None,
         });
     }
     let file = std::fs::File::open(path).map_err(|e| format!("{shown}: cannot open: {e}"))?;
-    let mut archive = zip::ZipArchive::new(file).map_err(|e| {
+    let archive = zip::ZipArchive::new(file).map_err(|e| {
         SimulateError::Usage(format!(
             "{shown}: not an .ssp (zip) archive, an .ssd or a folder: {e}"
         ))
@@ -114,17 +115,12 @@ fn locate(path: &Path) -> Result<Location, SimulateError> {
             format!("{shown} holds no {SSD_FILE} at its root: it is not an SSP system")
         }));
     }
-    let dir = tempfile::Builder::new()
-        .prefix("robofmu-ssp")
-        .tempdir()
-        .map_err(|e| format!("cannot create a temporary folder: {e}"))?;
-    archive
-        .extract(dir.path())
-        .map_err(|e| format!("{shown}: cannot extract: {e}"))?;
+    drop(archive);
+    let unpacked = unpack(path, &shown)?;
     Ok(Location {
-        base: dir.path().to_owned(),
-        ssd: dir.path().join(SSD_FILE),
-        extracted: Some(dir),
+        base: unpacked.path().to_owned(),
+        ssd: unpacked.path().join(SSD_FILE),
+        unpacked: Some(unpacked),
         archive: Some(shown),
     })
 }
@@ -219,6 +215,6 @@ pub fn load_system(path: &Path) -> Result<LoadedSystem, SimulateError> {
         fmus,
         parameters,
         system_parameters,
-        _extracted: location.extracted,
+        _unpacked: location.unpacked,
     })
 }
