@@ -33,7 +33,8 @@ use std::process::ExitCode;
 ///
 /// An .ssp and its FMUs are unpacked once per content into a cache folder that
 /// concurrent runs share: $ROBOFMU_CACHE (off: unpack privately for each run), else
-/// $XDG_CACHE_HOME/robofmu, else ~/.cache/robofmu; entries unused for 30 days are deleted.
+/// $XDG_CACHE_HOME/robofmu, else ~/.cache/robofmu; the 64 most recently used entries are
+/// kept, none unused for 30 days.
 #[derive(clap::Args, Debug)]
 pub struct SimulateArgs {
     /// The system: .ssp, a folder holding SystemStructure.ssd, or the .ssd.

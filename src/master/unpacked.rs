@@ -7,8 +7,9 @@
 //!
 //! The cache is `$ROBOFMU_CACHE` (`off`: none), else `$XDG_CACHE_HOME/robofmu`, else
 //! `~/.cache/robofmu`.
-//! An entry's modification time is its last use; entries unused for 30 days, and private
-//! folders left by a process that died a day ago, are deleted when a new entry is written.
+//! An entry's modification time is its last use. When a new entry is written, the entries
+//! unused for 30 days or beyond the 64 most recently used are deleted, and so are private
+//! folders left by a process that died a day ago.
 //! Where no cache folder can be made, an archive is unpacked privately and deleted after use.
 
 use sha2::{Digest, Sha256};
@@ -22,6 +23,8 @@ const CACHE_VARIABLE: &str = "ROBOFMU_CACHE";
 /// The layout of an entry; a new layout gets new names, so old processes keep theirs.
 const ENTRY_PREFIX: &str = "v1-";
 const UNUSED_ENTRY_AGE: Duration = Duration::from_secs(30 * 24 * 3600);
+/// About ten systems of robofmu's (an .ssp and its FMUs each), a few hundred MB.
+const MAX_ENTRIES: usize = 64;
 const ABANDONED_PRIVATE_AGE: Duration = Duration::from_secs(24 * 3600);
 
 /// Where an archive's files are.
@@ -149,26 +152,33 @@ fn mark_used(entry: &Path) {
     }
 }
 
-/// Deletes the entries unused for long and the private folders of processes long gone.
+/// Deletes the entries unused for long or beyond the most recently used [`MAX_ENTRIES`], and the
+/// private folders of processes long gone.
 fn prune(cache: &Path, keep: &Path) {
     let now = SystemTime::now();
+    let mut entries = Vec::new();
     for file in std::fs::read_dir(cache).into_iter().flatten().flatten() {
-        let path = file.path();
         let name = file.file_name().to_string_lossy().into_owned();
-        let limit = if name.starts_with(ENTRY_PREFIX) {
-            UNUSED_ENTRY_AGE
-        } else if name.starts_with(".unpack-") || name.starts_with(".view-") {
-            ABANDONED_PRIVATE_AGE
-        } else {
-            continue;
-        };
-        let age = file
+        let unused = file
             .metadata()
             .and_then(|m| m.modified())
             .ok()
-            .and_then(|modified| now.duration_since(modified).ok());
-        if path != keep && age.is_some_and(|age| age > limit) {
+            .and_then(|modified| now.duration_since(modified).ok())
+            .unwrap_or_default();
+        let path = file.path();
+        if name.starts_with(ENTRY_PREFIX) && path != keep {
+            entries.push((unused, path));
+        } else if (name.starts_with(".unpack-") || name.starts_with(".view-"))
+            && unused > ABANDONED_PRIVATE_AGE
+        {
             let _ = std::fs::remove_dir_all(&path);
+        }
+    }
+    entries.sort();
+    for (k, (unused, path)) in entries.iter().enumerate() {
+        // `keep` is one of the most recent.
+        if k + 1 >= MAX_ENTRIES || *unused > UNUSED_ENTRY_AGE {
+            let _ = std::fs::remove_dir_all(path);
         }
     }
 }
@@ -243,5 +253,41 @@ mod tests {
             entry.join("binaries/lib.so").is_file(),
             "dropping a view keeps the entry"
         );
+    }
+
+    #[test]
+    fn a_new_entry_prunes_the_least_recently_used_and_the_abandoned() {
+        let dir = tempfile::tempdir().unwrap();
+        let cache = dir.path().join("cache");
+        let aged = |name: &str, hours: u64| {
+            let path = cache.join(name);
+            std::fs::create_dir_all(&path).unwrap();
+            let when = SystemTime::now() - Duration::from_secs(hours * 3600);
+            std::fs::File::open(&path).unwrap().set_modified(when).unwrap();
+        };
+        for k in 0..MAX_ENTRIES + 5 {
+            aged(&format!("{ENTRY_PREFIX}{k:03}"), 1 + k as u64);
+        }
+        aged(&format!("{ENTRY_PREFIX}ancient"), 24 * 31);
+        aged(".unpack-dead", 25);
+        aged(".view-live", 1);
+        unpack_in(Some(cache.clone()), &archive(dir.path(), "new"), "a.zip").unwrap();
+        let mut left: Vec<String> = std::fs::read_dir(&cache)
+            .unwrap()
+            .map(|f| f.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        left.sort();
+        assert_eq!(left.len(), MAX_ENTRIES + 1, "{left:?}");
+        assert_eq!(left[0], ".view-live");
+        let kept = &left[1..];
+        assert!(
+            kept.contains(&format!("{ENTRY_PREFIX}{:03}", MAX_ENTRIES - 2)),
+            "{kept:?}"
+        );
+        assert!(
+            !kept.contains(&format!("{ENTRY_PREFIX}{:03}", MAX_ENTRIES - 1)),
+            "{kept:?}"
+        );
+        assert!(!kept.contains(&format!("{ENTRY_PREFIX}ancient")));
     }
 }
