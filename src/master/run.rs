@@ -121,7 +121,23 @@ impl Master<'_> {
     }
 
     /// Checks a call's status: warnings are counted, anything worse fails.
+    #[inline]
     fn checked(
+        &mut self,
+        c: usize,
+        time: f64,
+        name: &'static str,
+        result: Result<Returned, CallError>,
+    ) -> Result<(), Failure> {
+        match result {
+            Ok(Returned::Ok) => Ok(()),
+            other => self.not_ok(c, time, name, other),
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn not_ok(
         &mut self,
         c: usize,
         time: f64,
@@ -207,7 +223,13 @@ impl Master<'_> {
         self.call(c, time, name, |component, x| {
             component.get_real(&x.output_vrs[range.clone()], &mut x.outputs[range.clone()])
         })?;
-        if self.exchange.outputs[range.clone()].iter().all(|v| v.is_finite()) {
+        // A NaN or infinity makes the sum one too; the sum of finite values rarely overflows,
+        // and then the search below finds nothing.
+        if self.exchange.outputs[range.clone()]
+            .iter()
+            .sum::<f64>()
+            .is_finite()
+        {
             return Ok(());
         }
         if let Some(slot) = range.clone().find(|&s| !self.exchange.outputs[s].is_finite()) {
