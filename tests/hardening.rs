@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::fmu::{Slave, Unpacked, assert_logged, log_of, vrs};
+use common::fmu::{Slave, Unpacked, assert_logged, log_of, vrs, with_fmi3};
 use common::repo_path;
 use robofmu::Robot;
 use robofmu::contract::UnitKind;
@@ -195,10 +195,41 @@ fn an_inertia_near_the_largest_double_is_refused() {
 fn with_integer(bytes: &[u8], integers_at: usize, k: usize, value: i32) -> Vec<u8> {
     let mut out = bytes.to_vec();
     out[integers_at + 4 * k..integers_at + 4 * k + 4].copy_from_slice(&value.to_le_bytes());
-    let body = out.len() - 8;
-    let sum = Sha256::digest(&out[..body]);
-    out[body..].copy_from_slice(&sum[..8]);
-    out
+    checksummed(out)
+}
+
+/// A serialized state with its time, has-stop-time and stop time replaced, its checksum
+/// made good again (the layout of `src/fmi_core/snapshot.rs`).
+fn with_times(bytes: &[u8], time: f64, stop: Option<f64>) -> Vec<u8> {
+    let at = time_at(bytes);
+    let mut out = bytes.to_vec();
+    out[at..at + 8].copy_from_slice(&time.to_le_bytes());
+    out[at + 8] = stop.is_some() as u8;
+    out[at + 9..at + 17].copy_from_slice(&stop.unwrap_or(0.0).to_le_bytes());
+    checksummed(out)
+}
+
+/// Where the time is: after the magic, version, unit kind, GUID length and bytes, the three
+/// counts and the FMI state.
+fn time_at(bytes: &[u8]) -> usize {
+    let guid_len = u16::from_le_bytes([bytes[11], bytes[12]]) as usize;
+    8 + 2 + 1 + 2 + guid_len + 3 * 4 + 1
+}
+
+/// A serialized state with Real `k` (in value-reference order) NaN, its checksum made good.
+fn with_nan_real(bytes: &[u8], k: usize) -> Vec<u8> {
+    // The time, has-stop-time, stop time and outputs-stale come before the Reals.
+    let at = time_at(bytes) + 8 + 1 + 8 + 1 + 8 * k;
+    let mut out = bytes.to_vec();
+    out[at..at + 8].copy_from_slice(&f64::NAN.to_le_bytes());
+    checksummed(out)
+}
+
+fn checksummed(mut bytes: Vec<u8>) -> Vec<u8> {
+    let body = bytes.len() - 8;
+    let sum = Sha256::digest(&bytes[..body]);
+    bytes[body..].copy_from_slice(&sum[..8]);
+    bytes
 }
 
 #[test]
@@ -237,7 +268,8 @@ fn foreign_truncated_corrupted_and_crafted_states_are_refused() {
         b.reset_and_initialize();
     }
     assert!(b.deserialize(&own).is_ok());
-    // A crafted Trajectory state with a circle axis out of range: refused, not Fatal.
+    // A crafted Trajectory state with a circle axis out of range: refused by its contents, not
+    // Fatal.
     let trajectory = Unpacked::export_default_robot(UnitKind::Trajectory, "crafted");
     let t = trajectory.instantiate("crafted");
     t.initialize(0.0);
@@ -252,12 +284,100 @@ fn foreign_truncated_corrupted_and_crafted_states_are_refused() {
     let axis = integer_index(&trajectory, "circle_axis1");
     for value in [0, 7, i32::MIN] {
         let crafted = with_integer(&bytes, integers_at, axis, value);
-        let state = t.deserialize(&crafted).expect("a well-formed state");
-        assert_eq!(t.set_state(state), Status::Error, "circle_axis1 = {value}");
+        assert_eq!(
+            t.deserialize(&crafted).err(),
+            Some(Status::Error),
+            "circle_axis1 = {value}"
+        );
         assert_logged("crafted", "circle_axis1");
         t.reset_and_initialize();
     }
     assert!(!log_of("crafted").iter().any(|(s, _)| *s == Status::Fatal));
+}
+
+/// (what is wrong, time, stop time, what the log says).
+const CRAFTED_TIMES: [(&str, f64, Option<f64>, &str); 4] = [
+    ("a NaN time", f64::NAN, None, "time is NaN"),
+    ("an infinite time", f64::INFINITY, None, "time is inf"),
+    ("a NaN stop time", 0.01, Some(f64::NAN), "stop time is NaN"),
+    (
+        "a stop time before the time",
+        0.01,
+        Some(0.005),
+        "stop time is 0.005, its time 0.01",
+    ),
+];
+
+const SOUND_TIMES: (f64, Option<f64>) = (0.01, Some(1.0));
+
+/// The checksum catches corruption, not contents: every unit kind refuses a well-formed state
+/// of impossible times or a NaN Real, through fmi2DeSerializeFMUstate (saying which field is
+/// wrong) and fmi3DeserializeFMUState, and accepts the same state re-checksummed with sound ones.
+#[test]
+fn every_unit_refuses_crafted_times_and_nan_reals_in_fmi2_and_fmi3() {
+    for kind in UnitKind::ALL {
+        let fmu = Unpacked::export_default_robot(kind, "crafted-times");
+        let slave = fmu.instantiate(&format!("crafted-times-{kind}"));
+        slave.initialize(0.0);
+        for k in 0..10 {
+            assert!(slave.step(k as f64 * 1e-3, 1e-3) <= Status::Warning, "{kind}");
+        }
+        let bytes = slave.serialize(slave.get_state());
+        let sound = with_times(&bytes, SOUND_TIMES.0, SOUND_TIMES.1);
+        assert!(
+            slave.deserialize(&sound).is_ok(),
+            "{kind}: {:?}",
+            log_of(&slave.name)
+        );
+        let last_line = || {
+            log_of(&slave.name)
+                .pop()
+                .map(|(_, line)| line)
+                .unwrap_or_default()
+        };
+        for (what, time, stop, logged) in CRAFTED_TIMES {
+            let refused = slave.deserialize(&with_times(&bytes, time, stop));
+            assert_eq!(
+                refused.err(),
+                Some(Status::Error),
+                "{kind}, fmi2: {what} accepted"
+            );
+            assert!(
+                last_line().contains(logged),
+                "{kind}, fmi2, {what}: {}",
+                last_line()
+            );
+        }
+        let reals_at = time_at(&bytes) - 1 - 3 * 4;
+        let reals = u32::from_le_bytes(bytes[reals_at..reals_at + 4].try_into().unwrap()) as usize;
+        for k in [0, reals / 2, reals - 1] {
+            let refused = slave.deserialize(&with_nan_real(&bytes, k));
+            assert_eq!(
+                refused.err(),
+                Some(Status::Error),
+                "{kind}: a NaN Real {k} accepted"
+            );
+            assert!(last_line().contains("= NaN"), "{kind}: {}", last_line());
+        }
+
+        let fmi3 = with_fmi3(fmu).instantiate_in_process();
+        let cases = CRAFTED_TIMES
+            .iter()
+            .map(|&(what, time, stop, _)| (what, time, stop, Status::Error));
+        for (what, time, stop, expected) in
+            cases.chain([("sound times", SOUND_TIMES.0, SOUND_TIMES.1, Status::Ok)])
+        {
+            let bytes = with_times(&bytes, time, stop);
+            let mut state: *mut std::ffi::c_void = std::ptr::null_mut();
+            // SAFETY: the bytes and a fresh slot of the instance's.
+            let status = unsafe {
+                robofmu::fmi3::fmi3DeserializeFMUState(fmi3.c, bytes.as_ptr(), bytes.len(), &mut state)
+            };
+            assert_eq!(status, expected, "{kind}, fmi3: {what}");
+            // SAFETY: a state of this instance, or null.
+            unsafe { robofmu::fmi3::fmi3FreeFMUState(fmi3.c, &mut state) };
+        }
+    }
 }
 
 fn description(fmu: &Unpacked) -> String {

@@ -94,6 +94,7 @@ pub unsafe fn deserialize_fmu_state<I: Importer>(
     }
     let mut snapshot = inst.blank_snapshot();
     snapshot.deserialize(input).map_err(Failure::error)?;
+    inst.check_snapshot(&snapshot)?;
     // SAFETY: a writable FMUstate slot; a non-null one holds a snapshot we made.
     unsafe {
         if (*state).is_null() {

@@ -402,14 +402,17 @@ impl<I: Importer> Instance<I> {
             )));
         }
         let tolerance = TIME_TOLERANCE * t.abs().max(1.0);
-        if !t.is_finite() || (t - self.time).abs() > tolerance {
+        // A NaN anywhere fails these comparisons, and so the check.
+        let at_the_fmu_time = t.is_finite() && (t - self.time).abs() <= tolerance;
+        if !at_the_fmu_time {
             return Err(error(format!(
                 "currentCommunicationPoint {t} does not match the FMU's time {}",
                 self.time
             )));
         }
+        let before_stop = |stop: f64| t + h <= stop + tolerance;
         if let Some(stop) = self.stop_time
-            && t + h > stop + tolerance
+            && !before_stop(stop)
         {
             return Err(error(format!("the step to {} goes past stopTime {stop}", t + h)));
         }
@@ -461,9 +464,12 @@ impl<I: Importer> Instance<I> {
         into.values.clone_from(&self.values);
     }
 
-    /// Sets the state to `snapshot`, whose values must suit this unit (the same value
-    /// stores, parameters it accepts); the model follows its fixed parameters.
-    pub fn restore(&mut self, snapshot: &Snapshot) -> CallResult {
+    /// Whether `snapshot` is a state this FMU could have reached: its own (the same unit,
+    /// GUID and value stores), not taken after a fatal error, at a finite time with a stop
+    /// time (where set) finite and not before it, every parameter and input one it accepts
+    /// and every other Real finite (but in a state saved after an error). The checksum of a
+    /// serialized state catches corruption, not crafted contents.
+    pub fn check_snapshot(&self, snapshot: &Snapshot) -> Result<(), Failure> {
         if snapshot.owner != self.owner {
             return Err(error(format!(
                 "the FMU state belongs to another FMU: a {} with GUID {}; this FMU is a {} with GUID {}",
@@ -486,12 +492,42 @@ impl<I: Importer> Instance<I> {
         if snapshot.state == State::Fatal {
             return Err(error("the FMU state was taken after a fatal error"));
         }
+        let time = snapshot.time;
+        if !time.is_finite() {
+            return Err(error(format!("the FMU state's time is {time}; a time is finite")));
+        }
+        let sound_stop = |stop: f64| stop.is_finite() && stop >= time - TIME_TOLERANCE * time.abs().max(1.0);
+        if let Some(stop) = snapshot.stop_time
+            && !sound_stop(stop)
+        {
+            return Err(error(format!(
+                "the FMU state's stop time is {stop}, its time {time}: a stop time is finite and not before the time"
+            )));
+        }
         check_values(self.unit.as_ref(), &snapshot.values).map_err(|f| {
             error(format!(
                 "the FMU state holds values this FMU refuses: {}",
                 f.message
             ))
         })?;
+        // After an error the values may hold the NaN that caused it.
+        if snapshot.state != State::Error
+            && let Some(v) = table.variables.iter().find(|v| {
+                v.value_type() == ValueType::Real && !v.accepts(snapshot.values.reals[v.vr as usize])
+            })
+        {
+            return Err(error(format!(
+                "the FMU state holds '{}' = {}, which this FMU never reaches: it must be a finite number",
+                v.name, snapshot.values.reals[v.vr as usize]
+            )));
+        }
+        Ok(())
+    }
+
+    /// Sets the state to `snapshot` (checked by [`Instance::check_snapshot`]); the model
+    /// follows its fixed parameters.
+    pub fn restore(&mut self, snapshot: &Snapshot) -> CallResult {
+        self.check_snapshot(snapshot)?;
         self.state = snapshot.state;
         self.time = snapshot.time;
         self.stop_time = snapshot.stop_time;
