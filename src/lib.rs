@@ -5,8 +5,10 @@
 //! preallocated) are split as in Pinocchio; every algorithm is a free function. The
 //! floors of the modules and what each may import are in ARCHITECTURE.md.
 
+pub mod bounded_file;
 pub mod contract;
 pub mod control;
+pub mod decompositions;
 pub mod defaults;
 pub mod design;
 pub mod dynamics;
