@@ -175,9 +175,9 @@ fn an_inertia_near_the_largest_double_is_refused() {
     let e = Robot::from_urdf_str(&huge, None).unwrap_err().to_string();
     assert_eq!(
         e,
-        "link 'link_1' inertial ixz = 1e308 is beyond 1e100: the dynamics would overflow"
+        "link 'link_1' inertial ixz = 1e308 is outside the physical range robofmu accepts, |inertia| <= 1e9 kg m^2"
     );
-    // A finite mass whose inertia about the joints overflows (the last link, off their axes).
+    // A finite mass whose inertia about the joints would overflow (the last link, off their axes).
     let last = text.rfind(r#"<mass value=""#).unwrap();
     let heavy = format!(
         "{}<mass value=\"1e308\" old={}",
@@ -186,7 +186,7 @@ fn an_inertia_near_the_largest_double_is_refused() {
     );
     let e = Robot::from_urdf_str(&heavy, None).unwrap_err().to_string();
     assert!(
-        e.contains("link 'link_6' inertial mass") && e.contains("overflow"),
+        e.contains("link 'link_6' inertial mass") && e.contains("|mass| <= 1e6 kg"),
         "{e}"
     );
 }
@@ -318,7 +318,7 @@ fn the_urdf_regression_corpus_loads_or_is_refused_as_it_should() {
     let robot = load("infinite_limits.urdf").unwrap();
     assert!(!robot.joints[0].limits.has_position_limits());
     let e = load("overflowing_inertia.urdf").unwrap_err().to_string();
-    assert!(e.contains("ixz = 1e308 is beyond 1e100"), "{e}");
+    assert!(e.contains("ixz = 1e308 is outside the physical range"), "{e}");
     let e = load("root_not_robot.urdf").unwrap_err().to_string();
     assert!(e.contains("root element is <rabot>"), "{e}");
 }

@@ -40,7 +40,7 @@ fn the_template_loads_and_never_opens_mesh_files() {
 #[test]
 fn unreadable_and_malformed_files_name_the_file() {
     let missing = Robot::from_urdf_file("no/such/robot.urdf", None).unwrap_err();
-    assert!(matches!(missing, LoadError::Io { .. }));
+    assert!(matches!(missing, LoadError::Read(_)));
     assert!(
         missing.to_string().starts_with("no/such/robot.urdf: cannot read"),
         "{missing}"

@@ -2,6 +2,8 @@
 //! check that needs the dynamics, a mass matrix that is positive definite.
 
 use super::aba;
+use crate::bounded_file::read_text;
+use crate::model::input_limits::{MAX_INPUT_FILE_BYTES, MAX_URDF_BYTES};
 use crate::model::{LoadError, ModelError, Robot, drive_file_beside};
 use crate::workspace::Workspace;
 use std::path::Path;
@@ -11,10 +13,7 @@ impl Robot {
     /// Mesh references are never opened.
     pub fn from_urdf_file(path: impl AsRef<Path>, tip: Option<&str>) -> Result<Robot, LoadError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|source| LoadError::Io {
-            path: path.to_owned(),
-            source,
-        })?;
+        let text = read_text(path, MAX_URDF_BYTES)?;
         Robot::from_urdf_str(&text, tip).map_err(|source| LoadError::Model {
             path: path.to_owned(),
             source,
@@ -28,10 +27,7 @@ impl Robot {
         let mut robot = Robot::from_urdf_file(path, tip)?;
         let drives = drive_file_beside(path);
         if drives.exists() {
-            let text = std::fs::read_to_string(&drives).map_err(|source| LoadError::Io {
-                path: drives.clone(),
-                source,
-            })?;
+            let text = read_text(&drives, MAX_INPUT_FILE_BYTES)?;
             robot
                 .apply_drive_file(&text)
                 .map_err(|source| LoadError::Drives { path: drives, source })?;

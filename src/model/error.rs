@@ -1,4 +1,5 @@
 use super::close_names::did_you_mean;
+use super::input_limits::{MAX_NAME_BYTES, MAX_URDF_BYTES, PhysicalRange};
 use std::path::PathBuf;
 use thiserror::Error;
 
@@ -56,12 +57,20 @@ pub enum ModelError {
         "link '{link}' has principal moments {moments:?} that violate the triangle inequality (each must be <= the sum of the other two)"
     )]
     InertiaTriangle { link: String, moments: [f64; 3] },
-    #[error("{element} = {value:e} is beyond {largest:e}: the dynamics would overflow")]
-    TooLarge {
+    #[error("{element} = {value:e} is outside the physical range robofmu accepts, {range}")]
+    OutOfRange {
         element: String,
         value: f64,
-        largest: f64,
+        range: PhysicalRange,
     },
+    #[error("the {what} '{start}...' is {bytes} bytes long; a name may have at most {max} bytes", max = MAX_NAME_BYTES)]
+    NameTooLong {
+        what: String,
+        start: String,
+        bytes: usize,
+    },
+    #[error("the URDF is {bytes} bytes long; robofmu reads URDFs of at most {max} bytes", max = MAX_URDF_BYTES)]
+    UrdfTooLarge { bytes: usize },
     #[error("{element} holds {value}; it must be a finite number")]
     NotFinite { element: String, value: f64 },
     #[error("joint '{0}' has a zero-length axis; give a non-zero <axis xyz>")]
@@ -97,8 +106,8 @@ fn list(names: &[String]) -> String {
 /// A robot description file that could not be loaded.
 #[derive(Debug, Error)]
 pub enum LoadError {
-    #[error("{path}: cannot read: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    #[error(transparent)]
+    Read(#[from] crate::bounded_file::FileError),
     #[error("{path}: {source}")]
     Model { path: PathBuf, source: ModelError },
     #[error("drive file {path}: {source}")]

@@ -2,12 +2,10 @@
 //! and a rotational inertia whose principal moments are physical (see
 //! [`physical_tensor`]).
 
+use super::input_limits::{ANGLE, INERTIA, LENGTH, MASS, check_range};
 use super::principal_moments::physical_tensor;
 use super::{ModelError, ModelWarning};
 use nalgebra::Matrix3;
-
-/// Masses and moments beyond this overflow the products of the dynamics.
-const LARGEST_INERTIAL: f64 = 1e100;
 
 /// The rotational inertia (in the inertial frame) the dynamics uses for `link`, with the
 /// warning that says how it was mended when it was.
@@ -17,35 +15,18 @@ pub(super) fn check_inertial(
 ) -> Result<(Matrix3<f64>, Option<ModelWarning>), ModelError> {
     let i = &inertial.inertia;
     let numbers = [
-        ("mass", inertial.mass.value),
-        ("ixx", i.ixx),
-        ("ixy", i.ixy),
-        ("ixz", i.ixz),
-        ("iyy", i.iyy),
-        ("iyz", i.iyz),
-        ("izz", i.izz),
+        ("mass", inertial.mass.value, MASS),
+        ("ixx", i.ixx, INERTIA),
+        ("ixy", i.ixy, INERTIA),
+        ("ixz", i.ixz, INERTIA),
+        ("iyy", i.iyy, INERTIA),
+        ("iyz", i.iyz, INERTIA),
+        ("izz", i.izz, INERTIA),
     ];
-    for (what, value) in numbers {
-        check_finite(|| format!("link '{link}' inertial {what}"), value)?;
-        if value.abs() > LARGEST_INERTIAL {
-            return Err(ModelError::TooLarge {
-                element: format!("link '{link}' inertial {what}"),
-                value,
-                largest: LARGEST_INERTIAL,
-            });
-        }
+    for (what, value, range) in numbers {
+        check_range(|| format!("link '{link}' inertial {what}"), value, range, false)?;
     }
-    for (k, value) in inertial
-        .origin
-        .xyz
-        .0
-        .iter()
-        .chain(&inertial.origin.rpy.0)
-        .enumerate()
-    {
-        let what = ["x", "y", "z", "roll", "pitch", "yaw"][k];
-        check_finite(|| format!("link '{link}' inertial origin {what}"), *value)?;
-    }
+    check_origin(|| format!("link '{link}' inertial origin"), &inertial.origin)?;
     if inertial.mass.value < 0.0 {
         return Err(ModelError::NegativeMass {
             link: link.into(),
@@ -56,13 +37,13 @@ pub(super) fn check_inertial(
     physical_tensor(link, &tensor)
 }
 
-pub(super) fn check_finite(element: impl FnOnce() -> String, value: f64) -> Result<(), ModelError> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        Err(ModelError::NotFinite {
-            element: element(),
-            value,
-        })
+/// An `<origin>` within the ranges of a length and an angle; `element` names it.
+pub(super) fn check_origin(element: impl Fn() -> String, origin: &urdf_rs::Pose) -> Result<(), ModelError> {
+    let coordinates = origin.xyz.0.iter().map(|v| (*v, LENGTH));
+    let angles = origin.rpy.0.iter().map(|v| (*v, ANGLE));
+    for (k, (value, range)) in coordinates.chain(angles).enumerate() {
+        let what = ["x", "y", "z", "roll", "pitch", "yaw"][k];
+        check_range(|| format!("{} {what}", element()), value, range, false)?;
     }
+    Ok(())
 }

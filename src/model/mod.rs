@@ -6,6 +6,7 @@ mod drive_file;
 mod drive_train;
 mod error;
 mod inertial_check;
+pub mod input_limits;
 mod principal_moments;
 mod shipped_drives;
 mod transmissions;

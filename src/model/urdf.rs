@@ -3,7 +3,8 @@
 //! the chain joint above them; what stays with the base enters no dynamics.
 
 use super::close_names::close_names;
-use super::inertial_check::{check_finite, check_inertial};
+use super::inertial_check::{check_inertial, check_origin};
+use super::input_limits::{AXIS, DAMPING, EFFORT, FRICTION, JOINT_POSITION, JOINT_VELOCITY, check_range};
 use super::transmissions::mechanical_reductions;
 use super::urdf_elements::UrdfElements;
 use super::{
@@ -206,43 +207,44 @@ fn link_inertia(inertial: &urdf_rs::Inertial, tensor: &Matrix3<f64>) -> Inertia 
 
 fn check_joint_numbers(joint: &urdf_rs::Joint) -> Result<(), ModelError> {
     let name = &joint.name;
-    let origin = joint.origin.xyz.0.iter().chain(&joint.origin.rpy.0);
-    for (k, value) in origin.enumerate() {
-        let what = ["x", "y", "z", "roll", "pitch", "yaw"][k];
-        check_finite(|| format!("joint '{name}' origin {what}"), *value)?;
-    }
+    check_origin(|| format!("joint '{name}' origin"), &joint.origin)?;
     if joint.joint_type == JointType::Fixed {
         return Ok(());
     }
     for (k, value) in joint.axis.xyz.0.iter().enumerate() {
-        check_finite(|| format!("joint '{name}' axis {}", ["x", "y", "z"][k]), *value)?;
+        check_range(
+            || format!("joint '{name}' axis {}", ["x", "y", "z"][k]),
+            *value,
+            AXIS,
+            false,
+        )?;
     }
     if Vector3::from(joint.axis.xyz.0).norm() == 0.0 {
         return Err(ModelError::ZeroAxis(name.clone()));
     }
     let limit = &joint.limit;
-    for (what, value) in [
-        ("lower", limit.lower),
-        ("upper", limit.upper),
-        ("effort", limit.effort),
-        ("velocity", limit.velocity),
+    for (what, value, range) in [
+        ("lower", limit.lower, JOINT_POSITION),
+        ("upper", limit.upper, JOINT_POSITION),
+        ("effort", limit.effort, EFFORT),
+        ("velocity", limit.velocity, JOINT_VELOCITY),
     ] {
-        // URDF 1.2 writes an absent limit as infinity; only NaN is meaningless.
-        if value.is_nan() {
-            return Err(ModelError::NotFinite {
-                element: format!("joint '{name}' limit {what}"),
-                value,
-            });
-        }
+        // URDF 1.2 writes an absent limit as infinity.
+        check_range(|| format!("joint '{name}' limit {what}"), value, range, true)?;
     }
     if let Some(dynamics) = &joint.dynamics {
-        for (what, value) in [("damping", dynamics.damping), ("friction", dynamics.friction)] {
-            if !(value.is_finite() && value >= 0.0) {
+        for (what, value, range) in [
+            ("damping", dynamics.damping, DAMPING),
+            ("friction", dynamics.friction, FRICTION),
+        ] {
+            let element = || format!("joint '{name}' <dynamics {what}> (it must be finite and >= 0)");
+            if value < 0.0 {
                 return Err(ModelError::NotFinite {
-                    element: format!("joint '{name}' <dynamics {what}> (it must be finite and >= 0)"),
+                    element: element(),
                     value,
                 });
             }
+            check_range(element, value, range, false)?;
         }
     }
     Ok(())

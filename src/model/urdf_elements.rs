@@ -4,6 +4,7 @@
 //! to the file's length, whatever the size of the robot or of its `<visual>` meshes.
 
 use super::ModelError;
+use super::input_limits::{MAX_URDF_BYTES, check_name};
 use std::borrow::Cow;
 
 /// Links and joints urdf-rs reads at a time.
@@ -22,6 +23,9 @@ pub struct UrdfElements<'a> {
 
 impl<'a> UrdfElements<'a> {
     pub fn split(text: &'a str) -> Result<Self, ModelError> {
+        if text.len() as u64 > MAX_URDF_BYTES {
+            return Err(ModelError::UrdfTooLarge { bytes: text.len() });
+        }
         let malformed = |e: xmlparser::Error| ModelError::Malformed(e.to_string());
         // The open elements' names, root first.
         let mut open: Vec<&str> = Vec::new();
@@ -66,6 +70,13 @@ impl<'a> UrdfElements<'a> {
                         geometry_start = Some(span.start());
                     }
                     open.push(local.as_str());
+                }
+                // Before any copy of the root tag: a huge name costs its reading only.
+                xmlparser::Token::Attribute { local, value, .. }
+                    if matches!(local.as_str(), "name" | "link") =>
+                {
+                    let element = open.last().copied().unwrap_or("robot");
+                    check_name(&format!("<{element}> {}", local.as_str()), value.as_str())?;
                 }
                 xmlparser::Token::ElementEnd { end, span } => {
                     let closes = !matches!(end, xmlparser::ElementEnd::Open);
