@@ -114,7 +114,7 @@ fn drive_gains_are_inside_the_step_limit_and_hold_the_arm() {
         let frictionless: Vec<f64> = (0..robot.dof())
             .map(|i| gains.kp[i] - robot.joints[i].drive.viscous / 2.0)
             .collect();
-        let (_, fastest) = velocity_modes(&robot, &mut ws, std::slice::from_ref(q0), &frictionless);
+        let (_, fastest) = velocity_modes(&robot, &mut ws, std::slice::from_ref(q0), &frictionless).unwrap();
         assert!(
             fastest * STEP <= STEP_MARGIN * (1.0 + 1e-9),
             "{}: h lambda_max(M^-1 Kp) = {}",
@@ -122,7 +122,7 @@ fn drive_gains_are_inside_the_step_limit_and_hold_the_arm() {
             fastest * STEP
         );
         // With the friction, the whole gains stay inside both limits, with room.
-        let limits = StepLimits::of(&robot, &mut ws, std::slice::from_ref(q0), &gains.kp);
+        let limits = StepLimits::of(&robot, &mut ws, std::slice::from_ref(q0), &gains.kp).unwrap();
         assert!(
             STEP < 0.5 * limits.jacobi && limits.jacobi < limits.gauss_seidel,
             "{}: {limits:?}",

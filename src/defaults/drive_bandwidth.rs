@@ -19,7 +19,9 @@
 //! step, and its integral is a sampled integrator, stable for alpha h < 1 (0.618 with two
 //! steps of delay).
 use super::StepLimits;
+use super::dense_budget::spread;
 use crate::contract::DriveGains;
+use crate::decompositions::{NotConverged, symmetric_eigenvalues};
 use crate::dynamics::{crba, gravity};
 use crate::model::Robot;
 use crate::workspace::Workspace;
@@ -63,27 +65,25 @@ pub struct DriveDefaults {
     pub step_limits: StepLimits,
 }
 
-/// (min, max) over the configurations of the eigenvalues of M^-1 diag(kp): the
-/// slowest and the fastest velocity mode.
+/// (min, max) over the configurations (those [`spread`] keeps for a long chain) of the
+/// eigenvalues of M^-1 diag(kp): the slowest and the fastest velocity mode.
 pub fn velocity_modes(
     robot: &Robot,
     ws: &mut Workspace,
     configurations: &[Vec<f64>],
     kp: &[f64],
-) -> (f64, f64) {
+) -> Result<(f64, f64), NotConverged> {
     let root = DVector::from_iterator(kp.len(), kp.iter().map(|k| k.sqrt()));
-    configurations
-        .iter()
-        .fold((f64::INFINITY, 0.0), |(slow, fast), q| {
-            // lambda(M^-1 K) = 1 / lambda(K^-1/2 M K^-1/2).
-            let m = crba(robot, ws, q);
-            let scaled = DMatrix::from_fn(kp.len(), kp.len(), |r, c| m[(r, c)] / (root[r] * root[c]));
-            let eigenvalues = scaled.symmetric_eigenvalues();
-            (
-                slow.min(1.0 / eigenvalues.max()),
-                fast.max(1.0 / eigenvalues.min()),
-            )
-        })
+    let (mut slow, mut fast) = (f64::INFINITY, 0.0f64);
+    for q in spread(configurations, robot.dof()) {
+        // lambda(M^-1 K) = 1 / lambda(K^-1/2 M K^-1/2).
+        let m = crba(robot, ws, q);
+        let scaled = DMatrix::from_fn(kp.len(), kp.len(), |r, c| m[(r, c)] / (root[r] * root[c]));
+        let eigenvalues = symmetric_eigenvalues(&scaled)?;
+        slow = slow.min(1.0 / eigenvalues.max());
+        fast = fast.max(1.0 / eigenvalues.min());
+    }
+    Ok((slow, fast))
 }
 
 /// Gains for a loop that visits `configurations` (q0 first) at communication step h,
@@ -95,7 +95,7 @@ pub fn drive_defaults(
     step: f64,
     max_bandwidth: f64,
     integral: IntegralRule,
-) -> DriveDefaults {
+) -> Result<DriveDefaults, NotConverged> {
     let n = robot.dof();
     let mut inertia = vec![0.0f64; n];
     for q in configurations {
@@ -104,7 +104,7 @@ pub fn drive_defaults(
             inertia[i] = inertia[i].max(m[(i, i)]);
         }
     }
-    let (slow, coupling) = velocity_modes(robot, ws, configurations, &inertia);
+    let (slow, coupling) = velocity_modes(robot, ws, configurations, &inertia)?;
     let bandwidth = round_down((STEP_MARGIN / (step * coupling)).min(max_bandwidth));
     let slowest_mode = bandwidth * slow;
     let kp: Vec<f64> = inertia
@@ -130,8 +130,8 @@ pub fn drive_defaults(
     };
     let g = gravity(robot, ws, &configurations[0]);
     let xi0 = (0..n).map(|i| g[i] / ki[i]).collect();
-    let step_limits = StepLimits::of(robot, ws, configurations, &kp);
-    DriveDefaults {
+    let step_limits = StepLimits::of(robot, ws, configurations, &kp)?;
+    Ok(DriveDefaults {
         gains: DriveGains {
             gamma: vec![0.0; n],
             kp,
@@ -144,7 +144,7 @@ pub fn drive_defaults(
         coupling,
         slowest_mode,
         step_limits,
-    }
+    })
 }
 
 /// x rounded down to two significant digits, so that defaults read well.

@@ -4,6 +4,7 @@
 //! gains inside the co-simulation step limit of the separate PiDrive + Manipulator
 //! pair (the DrivenManipulator gets the same, so both systems run the same loop).
 
+mod dense_budget;
 mod drive_bandwidth;
 mod follow_path;
 mod ready_pose;
@@ -20,6 +21,7 @@ pub use step_limit::StepLimits;
 use crate::contract::LoopParameters;
 use crate::control::trajectory::{Shape, Trajectory};
 use crate::control::trajectory_table::TrajectoryTable;
+use crate::decompositions::NotConverged;
 use crate::kinematics::TaskSpace;
 use crate::model::Robot;
 use crate::workspace::Workspace;
@@ -73,6 +75,8 @@ pub enum DefaultsError {
         "no start configuration found from which the arm follows the table within its joint limits (from the best seed tried: {reason}); give a seed near the table's start with --q0"
     )]
     NoTableStart { reason: String },
+    #[error("the defaults could not be computed: {0}")]
+    NotConverged(#[from] NotConverged),
 }
 
 /// The defaults for `robot` and `task` at communication step `step`, from q0 if
@@ -149,7 +153,7 @@ pub fn loop_defaults_for(
                 "every configuration tried is singular for the {task} task: the chain cannot move its coordinates independently anywhere; is it the task of this arm?"
             );
             let mut found = None;
-            for (_, q) in ready_pose_candidates(robot, task, &mut ws)
+            for (_, q) in ready_pose_candidates(robot, task, &mut ws)?
                 .into_iter()
                 .take(CANDIDATES_TRIED)
             {
@@ -175,7 +179,7 @@ pub fn loop_defaults_for(
         step,
         f64::INFINITY,
         IntegralRule::PerJoint,
-    );
+    )?;
     let radius = match trajectory.shape {
         Shape::Circle { radius, .. } => radius,
         _ => 0.0,

@@ -1,6 +1,8 @@
 //! A start configuration chosen by the tool: inside every joint's limits and well
 //! conditioned for the task.
 
+use super::dense_budget::dense_count;
+use crate::decompositions::{NotConverged, singular_values, symmetric_eigenvalues};
 use crate::dynamics::crba;
 use crate::kinematics::{TaskKinematics, TaskSpace};
 use crate::model::Robot;
@@ -13,6 +15,8 @@ use std::f64::consts::PI;
 const CENTRAL_FRACTION: f64 = 0.6;
 /// Halton candidates tried besides the centre of the ranges.
 const CANDIDATES: u64 = 512;
+/// The fewest candidates whose inertia coupling is computed, however long the chain.
+const LEAST_COUPLED: usize = 16;
 /// Below |cos pitch| = 1/2 (pitch beyond +-60 degrees) a pose is too near the
 /// roll-pitch-yaw singularity to start from.
 pub const MIN_COS_PITCH: f64 = 0.5;
@@ -33,7 +37,8 @@ pub fn joint_range(robot: &Robot, i: usize) -> (f64, f64) {
 
 /// How well the task Jacobian is conditioned at q: sigma_min / sigma_max of W J, W
 /// dividing position rows by `length` so that metres and radians weigh alike. None
-/// at the roll-pitch-yaw singularity or with pitch beyond [`MIN_COS_PITCH`].
+/// at the roll-pitch-yaw singularity or with pitch beyond [`MIN_COS_PITCH`], and where the
+/// singular values do not converge (a Jacobian past the ranges the loader accepts).
 pub struct Conditioning {
     task: TaskKinematics,
     scaled: DMatrix<f64>,
@@ -62,7 +67,7 @@ impl Conditioning {
                 self.scaled.row_mut(j).scale_mut(1.0 / self.length);
             }
         }
-        let singular = self.scaled.singular_values();
+        let singular = singular_values(&self.scaled).ok()?;
         Some(singular.min() / singular.max())
     }
 
@@ -102,23 +107,31 @@ fn posture(offset: f64, tip_above_first_joint: Option<bool>) -> f64 {
 /// D^-1/2 M D^-1/2, D = diag(M). It bounds the ratio of the slowest to the fastest
 /// velocity mode of drives tuned to one bandwidth, and so how fast the loop can be
 /// inside the co-simulation step limit.
-fn inertia_coupling(robot: &Robot, ws: &mut Workspace, q: &[f64]) -> f64 {
+fn inertia_coupling(robot: &Robot, ws: &mut Workspace, q: &[f64]) -> Result<f64, NotConverged> {
     let m = crba(robot, ws, q);
     let n = robot.dof();
     let normalized = DMatrix::from_fn(n, n, |r, c| m[(r, c)] / (m[(r, r)] * m[(c, c)]).sqrt());
-    let eigenvalues = normalized.symmetric_eigenvalues();
-    eigenvalues.min() / eigenvalues.max()
+    let eigenvalues = symmetric_eigenvalues(&normalized)?;
+    Ok(eigenvalues.min() / eigenvalues.max())
 }
 
 /// Start configurations in the middle of the joint ranges, best first: the geometric
 /// mean of the task Jacobian's conditioning (see [`Conditioning`]) and of the
 /// [`inertia_coupling`], times [`posture`]; those at or near a singularity are left out.
-pub fn ready_pose_candidates(robot: &Robot, task: TaskSpace, ws: &mut Workspace) -> Vec<(f64, Vec<f64>)> {
+/// The coupling (at most 1) takes an n x n eigendecomposition: a long chain gets it only
+/// for the candidates whose score could be the highest ([`dense_count`]), the rest are
+/// left out.
+pub fn ready_pose_candidates(
+    robot: &Robot,
+    task: TaskSpace,
+    ws: &mut Workspace,
+) -> Result<Vec<(f64, Vec<f64>)>, NotConverged> {
     let n = robot.dof();
     let ranges: Vec<(f64, f64)> = (0..n).map(|i| joint_range(robot, i)).collect();
     let mut conditioning = Conditioning::new(robot, task);
     let mut unit = vec![0.5; n];
-    let mut candidates = Vec::new();
+    // (the score's bound sqrt(conditioning) * posture, conditioning, posture, q)
+    let mut bounded = Vec::new();
     for index in 0..=CANDIDATES {
         if index > 0 {
             halton_point(index, &mut unit);
@@ -137,9 +150,16 @@ pub fn ready_pose_candidates(robot: &Robot, task: TaskSpace, ws: &mut Workspace)
         let offset = (unit.iter().map(|u| (2.0 * u - 1.0).powi(2)).sum::<f64>() / n as f64).sqrt();
         let above = matches!(task, TaskSpace::Pose | TaskSpace::Position)
             .then(|| ws.tip_placement.translation.z > ws.placements[0].translation.z);
-        let coupling = inertia_coupling(robot, ws, &q);
-        candidates.push(((score * coupling).sqrt() * posture(offset, above), q));
+        let posture = posture(offset, above);
+        bounded.push((score.sqrt() * posture, score, posture, q));
+    }
+    bounded.sort_by(|a, b| b.0.total_cmp(&a.0));
+    bounded.truncate(dense_count(n, bounded.len(), LEAST_COUPLED));
+    let mut candidates = Vec::with_capacity(bounded.len());
+    for (_, score, posture, q) in bounded {
+        let coupling = inertia_coupling(robot, ws, &q)?;
+        candidates.push(((score * coupling).sqrt() * posture, q));
     }
     candidates.sort_by(|a, b| b.0.total_cmp(&a.0));
-    candidates
+    Ok(candidates)
 }

@@ -4,6 +4,7 @@
 use super::input::{InputError, read_trajectory_table};
 use super::robot_source::LoadedRobot;
 use crate::Robot;
+use crate::bounded_file::read_text;
 use crate::contract::LoopParameters;
 use crate::contract::identifier;
 use crate::contract::{DesignFile, DesignTarget, Guarantee};
@@ -12,6 +13,7 @@ use crate::control::trajectory_table::{TableEnd, TableFile};
 use crate::defaults::{LoopDefaults, PERIOD, StepLimits, loop_defaults, loop_defaults_for};
 use crate::fmus::friction_substep;
 use crate::kinematics::TaskSpace;
+use crate::model::input_limits::MAX_INPUT_FILE_BYTES;
 use crate::package::{ClosedLoopExport, FmiVersion};
 use crate::workspace::Workspace;
 use serde_json::Value;
@@ -118,6 +120,7 @@ impl ExportPlan {
                     .map(|i| design.parameters.drive.totals(i).0)
                     .collect();
                 StepLimits::of(robot, &mut ws, std::slice::from_ref(&parameters.q0), &kp_total)
+                    .map_err(|e| InputError::Failed(format!("{}: the step limit: {e}", robot.name)))?
             }
         };
         Ok(ExportPlan {
@@ -202,7 +205,7 @@ pub fn read_design_for(
     target: &DesignTarget,
 ) -> Result<DesignFile, String> {
     let at = |e: String| format!("{}: {e}", path.display());
-    let text = std::fs::read_to_string(path).map_err(|e| at(format!("cannot read: {e}")))?;
+    let text = read_text(path, MAX_INPUT_FILE_BYTES).map_err(|e| e.to_string())?;
     DesignFile::target_of(&text)
         .and_then(|designed| designed.check_matches(target, "this export"))
         .map_err(at)?;
@@ -212,7 +215,7 @@ pub fn read_design_for(
 /// The design file at `path`, for any system: its sizes come from the design itself (the
 /// units check them against the FMUs).
 pub fn read_design(path: &Path) -> Result<DesignFile, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    let text = read_text(path, MAX_INPUT_FILE_BYTES).map_err(|e| e.to_string())?;
     let value: Value =
         serde_json::from_str(&text).map_err(|e| format!("{}: not JSON: {e}", path.display()))?;
     let count = |section: &str, base: &str| {

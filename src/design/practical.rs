@@ -118,7 +118,8 @@ pub fn practical(
         step,
         TAU * bandwidth_hz,
         IntegralRule::Uniform,
-    );
+    )
+    .map_err(|e| e.to_string())?;
     let gains = &drive.gains;
     let nominal_torque = nominal_peak_torque(robot, &mut ws, input.space, &input.trajectory, &region.centre)?;
     if let Some(i) = (0..n).find(|&i| nominal_torque[i] > robot.joints[i].drive.torque_limit) {
@@ -131,7 +132,8 @@ pub fn practical(
             i + 1
         ));
     }
-    let step_limits = StepLimits::of(robot, &mut ws, &configurations, &gains.kp);
+    let step_limits =
+        StepLimits::of(robot, &mut ws, &configurations, &gains.kp).map_err(|e| e.to_string())?;
     let bounds = region_bounds(
         robot,
         input.space,

@@ -193,7 +193,14 @@ fn violation(robot: &mut Robot, step: f64, scheme: Scheme, values: [&Vec<f64>; 6
     }
     let kp_total: Vec<f64> = (0..n).map(|i| pi_totals(kp[i], ki[i], gamma[i]).0).collect();
     let mut ws = Workspace::new(robot);
-    let limits = StepLimits::of(robot, &mut ws, std::slice::from_ref(q), &kp_total);
+    let limits = match StepLimits::of(robot, &mut ws, std::slice::from_ref(q), &kp_total) {
+        Ok(limits) => limits,
+        Err(e) => {
+            return Some(format!(
+                "the step limit of the drive gains cannot be computed: {e}"
+            ));
+        }
+    };
     let limit = match scheme {
         Scheme::GaussSeidel => limits.gauss_seidel,
         Scheme::Jacobi => limits.jacobi,
