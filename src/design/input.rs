@@ -3,11 +3,13 @@
 
 use super::robot_source::LoadedRobot;
 use crate::Robot;
+use crate::bounded_file::read_text;
 use crate::contract::DEFAULT_STEP_SIZE;
 use crate::control::trajectory::Trajectory;
 use crate::control::trajectory_table::{TableEnd, TableFile, read_table};
 use crate::defaults::{loop_defaults, loop_defaults_for};
 use crate::kinematics::TaskSpace;
+use crate::model::input_limits::MAX_INPUT_FILE_BYTES;
 use std::fmt;
 use std::path::Path;
 
@@ -122,11 +124,7 @@ pub fn read_trajectory_table(
     task: TaskSpace,
     end: TableEnd,
 ) -> Result<TableFile, InputError> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
-        InputError::Invalid(format!(
-            "cannot read the trajectory table {}: {e}",
-            path.display()
-        ))
-    })?;
+    let text = read_text(path, MAX_INPUT_FILE_BYTES)
+        .map_err(|e| InputError::Invalid(format!("the trajectory table: {e}")))?;
     read_table(&text, &path.display().to_string(), robot, task, end).map_err(InputError::Invalid)
 }

@@ -3,6 +3,8 @@
 //! the URDF's own `<dynamics>`, or none.
 
 use crate::Robot;
+use crate::bounded_file::read_text;
+use crate::model::input_limits::{MAX_INPUT_FILE_BYTES, MAX_URDF_BYTES};
 use crate::model::{DEFAULT_ROBOT_DRIVES, DEFAULT_ROBOT_URDF, drive_file_beside};
 use std::path::{Path, PathBuf};
 
@@ -128,8 +130,7 @@ impl RobotSource {
         let tip = self.tip.as_deref();
         let (mut robot, urdf_text, beside) = match &self.urdf {
             Some(path) => {
-                let text = std::fs::read_to_string(path)
-                    .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+                let text = read_text(path, MAX_URDF_BYTES).map_err(|e| e.to_string())?;
                 let robot =
                     Robot::from_urdf_str(&text, tip).map_err(|e| format!("{}: {e}", path.display()))?;
                 (robot, text, Some(drive_file_beside(path)))
@@ -183,8 +184,7 @@ impl RobotSource {
 }
 
 fn apply_drive_file(robot: &mut Robot, file: &Path) -> Result<String, String> {
-    let text = std::fs::read_to_string(file)
-        .map_err(|e| format!("drive file {}: cannot read: {e}", file.display()))?;
+    let text = read_text(file, MAX_INPUT_FILE_BYTES).map_err(|e| format!("drive file {e}"))?;
     robot
         .apply_drive_file(&text)
         .map_err(|e| format!("drive file {}: {e}", file.display()))?;
