@@ -883,15 +883,19 @@ def test_no_log_line_while_logging_is_off_then_lines_after_set_debug_logging(unz
     assert_refused(outcome["loud"], "tau[1]")
 
 
-def test_set_debug_logging_rejects_an_undeclared_category(unzipped):
+def test_set_debug_logging_warns_of_an_undeclared_category_and_goes_on(unzipped):
+    """A category typo is a warning, not a sticky error: the instance still steps."""
     unzip_dir = unzipped("Manipulator")
 
     def body():
         instance = open_instance(unzip_dir)
         categories = (fmi2String * 1)(b"logNoSuchCategory")
-        return report(instance, call(instance, "fmi2SetDebugLogging", 1, 1, categories))
+        warned = report(instance, call(instance, "fmi2SetDebugLogging", 1, 1, categories))
+        return warned | {"step": call(instance, "fmi2DoStep", 0.0, STEP, 1)}
 
-    assert_refused(in_child_process(body), "logNoSuchCategory")
+    outcome = in_child_process(body)
+    assert_refused(outcome, "logNoSuchCategory", status=fmi2Warning)
+    assert outcome["step"] == fmi2OK
 
 
 def test_free_instance_after_errors_is_clean(unzipped):

@@ -8,7 +8,9 @@ mod resources;
 pub mod types;
 
 use crate::contract::{Access, ValueType};
-use crate::fmi_core::{self, Call, Logger, null_argument, slice, slice_mut, string};
+use crate::fmi_core::{
+    self, Call, Logger, instance_name_error, null_argument, shortened, slice, slice_mut, string,
+};
 use logger::Fmi2Importer;
 use resources::resource_dir;
 use std::ffi::{c_char, c_int};
@@ -50,7 +52,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let name = name.unwrap_or_default();
         let logger = |logging_on| {
             let importer = Fmi2Importer {
-                instance_name: std::ffi::CString::new(name.replace('\0', " ")).expect("NULs replaced"),
+                instance_name: std::ffi::CString::new(shortened(&name).replace('\0', " "))
+                    .expect("NULs replaced"),
                 callbacks,
             };
             Logger::new(importer, logging_on)
@@ -68,6 +71,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 logger(true),
                 format!("fmuType {fmu_type} is not fmi2CoSimulation (1): this is a Co-Simulation FMU"),
             );
+        }
+        if let Some(message) = instance_name_error(&name) {
+            return refuse(logger(true), message);
         }
         let (Some(guid), Some(location)) = (guid, location) else {
             return refuse(

@@ -10,7 +10,9 @@ pub mod types;
 mod values;
 
 use crate::contract::{Access, ValueType};
-use crate::fmi_core::{self, Call, Logger, Status, null_argument, slice, slice_mut, string};
+use crate::fmi_core::{
+    self, Call, Logger, Status, instance_name_error, null_argument, slice, slice_mut, string,
+};
 use logger::Fmi3Importer;
 use std::path::PathBuf;
 use types::*;
@@ -36,7 +38,7 @@ fn refuse(logger: Logger<Fmi3Importer>, function: &str, message: &str) -> types:
 /// FMI 3.0 calling conventions.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
-    _instance_name: FmiString,
+    instance_name: FmiString,
     instantiation_token: FmiString,
     resource_path: FmiString,
     _visible: bool,
@@ -68,7 +70,16 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             );
         }
         // SAFETY: C strings from the importer.
-        let (token, path) = unsafe { (string(instantiation_token), string(resource_path)) };
+        let (name, token, path) = unsafe {
+            (
+                string(instance_name),
+                string(instantiation_token),
+                string(resource_path),
+            )
+        };
+        if let Some(message) = instance_name_error(&name.unwrap_or_default()) {
+            return refuse(logger(true), function, &message);
+        }
         let (Some(token), Some(path)) = (token, path) else {
             return refuse(
                 logger(true),

@@ -2,6 +2,7 @@
 
 use super::instance::{CallResult, Failure, Instance};
 use super::logger::Importer;
+use crate::model::input_limits::MAX_NAME_BYTES;
 use std::ffi::{CStr, c_char};
 
 /// A slice from a C array, `None` when the pointer is null but elements are promised.
@@ -41,6 +42,26 @@ pub fn null_argument(what: &str) -> CallResult {
 pub unsafe fn string(s: *const c_char) -> Option<String> {
     // SAFETY: as promised by the caller.
     (!s.is_null()).then(|| unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned())
+}
+
+/// An instance name the logger may repeat in every message: at most
+/// [`MAX_NAME_BYTES`], else the message that refuses it.
+pub fn instance_name_error(name: &str) -> Option<String> {
+    (name.len() > MAX_NAME_BYTES).then(|| {
+        format!(
+            "instanceName is {} bytes long; an instance name may have at most {MAX_NAME_BYTES} bytes",
+            name.len()
+        )
+    })
+}
+
+/// `name` cut to at most [`MAX_NAME_BYTES`], at a character boundary.
+pub fn shortened(name: &str) -> &str {
+    let mut end = name.len().min(MAX_NAME_BYTES);
+    while !name.is_char_boundary(end) {
+        end -= 1;
+    }
+    &name[..end]
 }
 
 /// The category names of a SetDebugLogging call, to hand to [`Instance::set_debug_logging`].

@@ -17,19 +17,31 @@ thread_local! {
 /// caller, and its message stays off the host's stderr (the default panic output is
 /// kept for panics anywhere else in the process).
 pub fn guarded<R>(f: impl FnOnce() -> R) -> std::thread::Result<R> {
-    static HOOK: std::sync::Once = std::sync::Once::new();
-    HOOK.call_once(|| {
-        let default = std::panic::take_hook();
-        std::panic::set_hook(Box::new(move |info| {
-            if !IN_CALL.with(|c| c.get()) {
-                default(info);
-            }
-        }));
+    PREVIOUS_HOOK.get_or_init(|| {
+        let previous = std::panic::take_hook();
+        // A function item boxes without allocating, and the hook it replaces (std's
+        // default, also a function item, in this library's own copy of std) is kept in a
+        // static: loading and unloading the library leaks nothing.
+        std::panic::set_hook(Box::new(silence_in_calls));
+        previous
     });
     let outer = IN_CALL.with(|c| c.replace(true));
     let result = catch_unwind(AssertUnwindSafe(f));
     IN_CALL.with(|c| c.set(outer));
     result
+}
+
+type Hook = Box<dyn Fn(&std::panic::PanicHookInfo) + Sync + Send>;
+
+/// The panic hook in place before the first FMI call, which panics outside calls reach.
+static PREVIOUS_HOOK: std::sync::OnceLock<Hook> = std::sync::OnceLock::new();
+
+fn silence_in_calls(info: &std::panic::PanicHookInfo) {
+    if !IN_CALL.with(|c| c.get())
+        && let Some(previous) = PREVIOUS_HOOK.get()
+    {
+        previous(info);
+    }
 }
 
 /// Runs `body` on the instance behind `c` (named `function` in the log), catching panics.

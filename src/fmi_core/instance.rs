@@ -166,21 +166,37 @@ impl<I: Importer> Instance<I> {
         }
     }
 
+    /// An unknown category is a warning, not an error: a typo in an optional call should
+    /// not end the simulation (errors stick until Reset).
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> CallResult {
         let names: Vec<&str> = LOG_CATEGORIES.iter().map(|c| c.0).collect();
         let mut enabled = [categories.is_empty(); 4];
+        let mut unknown = Vec::new();
         for category in categories {
-            let k = names.iter().position(|n| n == category).ok_or_else(|| {
-                error(format!(
-                    "unknown log category '{category}'; declared: {}",
-                    names.join(", ")
-                ))
-            })?;
-            enabled[k] = true;
+            match names.iter().position(|n| n == category) {
+                Some(k) => enabled[k] = true,
+                None => unknown.push(category.as_str()),
+            }
         }
         self.logger.logging_on = on;
         self.logger.enabled = enabled;
-        Ok(Status::Ok)
+        if unknown.is_empty() {
+            return Ok(Status::Ok);
+        }
+        // Said whether or not logging is on: the importer asked for these categories.
+        let on = std::mem::replace(&mut self.logger.logging_on, true);
+        let all = std::mem::replace(&mut self.logger.enabled[3], true);
+        self.logger.log(
+            Status::Warning,
+            0,
+            format_args!(
+                "SetDebugLogging: unknown log categories {}; declared: {}; the others are set",
+                unknown.join(", "),
+                names.join(", ")
+            ),
+        );
+        (self.logger.logging_on, self.logger.enabled[3]) = (on, all);
+        Ok(Status::Warning)
     }
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> CallResult {

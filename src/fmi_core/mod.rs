@@ -13,7 +13,9 @@ mod snapshot;
 mod state_machine;
 mod status;
 
-pub use c_args::{null_argument, set_debug_logging, slice, slice_mut, string};
+pub use c_args::{
+    instance_name_error, null_argument, set_debug_logging, shortened, slice, slice_mut, string,
+};
 pub(crate) use fmu_state::fmu_state_functions;
 pub use fmu_state::{
     deserialize_fmu_state, free_fmu_state, get_fmu_state, serialize_fmu_state, serialized_fmu_state_size,
