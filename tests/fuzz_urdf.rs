@@ -2,8 +2,10 @@
 //! tests/fuzz/urdf/*.urdf and (with ROBOFMU_FUZZ_URDF_DIR) any folder of URDFs, each
 //! mutated at random: a number made extreme (NaN, +-inf, 1e308, 5e-324, -1, 0), an
 //! element deleted or doubled, a link reference or the root renamed, the text cut
-//! short or given stray characters. Every mutant must load or be refused with an
-//! error, never panic; a robot that loads has a finite, positive definite mass
+//! short or given stray characters; beside the files, a long random chain (150 joints)
+//! is mutated the same way. A number may also be made large but finite (1e5 to 1e300),
+//! past the input limits. Every mutant must load or be refused with an error, never
+//! panic, within a second; a robot that loads has a finite, positive definite mass
 //! matrix and finite forward dynamics at q = 0.
 //!
 //! Cases: ROBOFMU_FUZZ_URDF_CASES (default 6000); seed: ROBOFMU_FUZZ_SEED.
@@ -17,9 +19,14 @@ use robofmu::dynamics::{aba, crba};
 use robofmu::{Robot, Workspace};
 use std::path::{Path, PathBuf};
 
-const EXTREMES: [&str; 10] = [
-    "nan", "inf", "-inf", "1e308", "-1e308", "5e-324", "-1", "0", "1e309", "Infinity",
+const EXTREMES: [&str; 16] = [
+    "nan", "inf", "-inf", "1e308", "-1e308", "5e-324", "-1", "0", "1e309", "Infinity", "1e5", "-1e5", "1e12",
+    "-1e12", "2e300", "1e100",
 ];
+/// Joints of the random chains fuzzed beside the files.
+const LONG_CHAIN: usize = 150;
+/// A load, refused or not, takes at most this long (a 1000-link chain loads in 0.05 s).
+const LOAD_LIMIT: std::time::Duration = std::time::Duration::from_secs(1);
 
 fn urdfs() -> Vec<PathBuf> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -196,6 +203,10 @@ fn mutated_urdfs_load_or_are_refused_never_panic() {
             };
             tips.into_iter().map(move |tip| (f.clone(), text.clone(), tip))
         })
+        .chain((1..=1).map(|seed| {
+            let name = PathBuf::from(format!("random_chain({LONG_CHAIN}, {seed})"));
+            (name, common::random_chain::random_chain(LONG_CHAIN, seed), None)
+        }))
         .collect();
     let mut rng = StdRng::seed_from_u64(seed);
     let (mut loaded, mut refused) = (0, 0);
@@ -206,9 +217,16 @@ fn mutated_urdfs_load_or_are_refused_never_panic() {
         } else {
             mutate(text, &mut rng)
         };
+        let start = std::time::Instant::now();
         let result = std::panic::catch_unwind(|| {
             Robot::from_urdf_str(&mutant, tip.as_deref()).map(|r| (check_usable(&r), r.dof()))
         });
+        assert!(
+            start.elapsed() < LOAD_LIMIT,
+            "case {case} (seed {seed}) from {}: loading took {:?}",
+            file.display(),
+            start.elapsed()
+        );
         match result {
             Err(_) => panic!(
                 "case {case} (seed {seed}) from {}: loading panicked; the URDF:\n{mutant}",

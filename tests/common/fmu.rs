@@ -168,17 +168,21 @@ impl Unpacked {
     }
 
     pub fn instantiate(&self, name: &str) -> Slave {
-        let callbacks = callbacks();
-        let (name_c, guid, uri) = (
-            CString::new(name).unwrap(),
-            CString::new(self.guid.clone()).unwrap(),
-            CString::new(self.resource_uri()).unwrap(),
-        );
-        // SAFETY: valid C strings and callbacks.
-        let c = unsafe { fmi2Instantiate(name_c.as_ptr(), 1, guid.as_ptr(), uri.as_ptr(), &callbacks, 0, 1) };
-        assert!(!c.is_null(), "instantiate {name}: {:?}", log_of(name));
-        Slave { c, name: name.into() }
+        try_instantiate(self, name).unwrap_or_else(|| panic!("instantiate {name}: {:?}", log_of(name)))
     }
+}
+
+/// fmi2Instantiate of `fmu` as `name`, with logging on; None when it fails.
+pub fn try_instantiate(fmu: &Unpacked, name: &str) -> Option<Slave> {
+    let callbacks = callbacks();
+    let (name_c, guid, uri) = (
+        CString::new(name).unwrap(),
+        CString::new(fmu.guid.clone()).unwrap(),
+        CString::new(fmu.resource_uri()).unwrap(),
+    );
+    // SAFETY: valid C strings and callbacks.
+    let c = unsafe { fmi2Instantiate(name_c.as_ptr(), 1, guid.as_ptr(), uri.as_ptr(), &callbacks, 0, 1) };
+    (!c.is_null()).then(|| Slave { c, name: name.into() })
 }
 
 pub struct Slave {
