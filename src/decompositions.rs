@@ -2,14 +2,19 @@
 //! forms (`symmetric_eigen`, `singular_values`, `complex_eigenvalues`) iterate until
 //! convergence, which a matrix with non-finite or extreme entries never reaches; these
 //! give [`NotConverged`] instead, after at most [`ITERATIONS_PER_ROW`] iterations a row.
+//! Each takes a matrix of any size, dynamic or fixed (a 3 x 3 inertia tensor).
 
-use nalgebra::{Complex, DMatrix, DVector, Dyn, SVD, Schur, SymmetricEigen};
+use nalgebra::allocator::Allocator;
+use nalgebra::{
+    Complex, DefaultAllocator, Dim, DimDiff, DimMin, DimMinimum, DimSub, OMatrix, OVector, SVD, Schur,
+    SymmetricEigen, U1,
+};
 use thiserror::Error;
 
 /// LAPACK's bound for its QR iterations (30 a row); a finite matrix converges in 2 or 3.
 pub const ITERATIONS_PER_ROW: usize = 30;
 
-#[derive(Clone, Debug, Error, PartialEq)]
+#[derive(Clone, Copy, Debug, Error, PartialEq)]
 #[error(
     "the {algorithm} of a {rows} x {columns} matrix did not converge in {iterations} iterations: the matrix holds non-finite or extreme entries"
 )]
@@ -33,18 +38,38 @@ fn bound((rows, columns): (usize, usize), algorithm: &'static str) -> (usize, im
 }
 
 /// Eigenvalues and eigenvectors of the symmetric `m`.
-pub fn symmetric_eigen(m: DMatrix<f64>) -> Result<SymmetricEigen<f64, Dyn>, NotConverged> {
+pub fn symmetric_eigen<D>(m: OMatrix<f64, D, D>) -> Result<SymmetricEigen<f64, D>, NotConverged>
+where
+    D: DimSub<U1>,
+    DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<DimDiff<D, U1>>,
+{
     let (iterations, failure) = bound(m.shape(), "symmetric eigendecomposition");
     SymmetricEigen::try_new(m, f64::EPSILON, iterations).ok_or_else(failure)
 }
 
 /// Eigenvalues of the symmetric `m`.
-pub fn symmetric_eigenvalues(m: &DMatrix<f64>) -> Result<DVector<f64>, NotConverged> {
+pub fn symmetric_eigenvalues<D>(m: &OMatrix<f64, D, D>) -> Result<OVector<f64, D>, NotConverged>
+where
+    D: DimSub<U1>,
+    DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<DimDiff<D, U1>>,
+{
     symmetric_eigen(m.clone()).map(|e| e.eigenvalues)
 }
 
 /// Singular values of `m`.
-pub fn singular_values(m: &DMatrix<f64>) -> Result<DVector<f64>, NotConverged> {
+pub fn singular_values<R, C>(m: &OMatrix<f64, R, C>) -> Result<OVector<f64, DimMinimum<R, C>>, NotConverged>
+where
+    R: DimMin<C>,
+    C: Dim,
+    DimMinimum<R, C>: DimSub<U1>,
+    DefaultAllocator: Allocator<R, C>
+        + Allocator<C>
+        + Allocator<R>
+        + Allocator<DimDiff<DimMinimum<R, C>, U1>>
+        + Allocator<DimMinimum<R, C>, C>
+        + Allocator<R, DimMinimum<R, C>>
+        + Allocator<DimMinimum<R, C>>,
+{
     let (iterations, failure) = bound(m.shape(), "singular value decomposition");
     SVD::try_new(m.clone(), false, false, f64::EPSILON, iterations)
         .map(|svd| svd.singular_values)
@@ -52,7 +77,12 @@ pub fn singular_values(m: &DMatrix<f64>) -> Result<DVector<f64>, NotConverged> {
 }
 
 /// Eigenvalues of the square `m`, complex in general.
-pub fn complex_eigenvalues(m: DMatrix<f64>) -> Result<DVector<Complex<f64>>, NotConverged> {
+pub fn complex_eigenvalues<D>(m: OMatrix<f64, D, D>) -> Result<OVector<Complex<f64>, D>, NotConverged>
+where
+    D: DimSub<U1>,
+    DefaultAllocator:
+        Allocator<D, DimDiff<D, U1>> + Allocator<DimDiff<D, U1>> + Allocator<D, D> + Allocator<D>,
+{
     let (iterations, failure) = bound(m.shape(), "Schur decomposition");
     Schur::try_new(m, f64::EPSILON, iterations)
         .map(|schur| schur.complex_eigenvalues())
@@ -62,6 +92,7 @@ pub fn complex_eigenvalues(m: DMatrix<f64>) -> Result<DVector<Complex<f64>>, Not
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::{DMatrix, Matrix3};
 
     #[test]
     fn non_finite_matrices_are_refused_and_finite_ones_decomposed() {
@@ -82,5 +113,21 @@ mod tests {
                 .iter()
                 .all(|z| (z.norm() - 1.0).abs() < 1e-15)
         );
+    }
+
+    /// A fixed-size matrix takes the same algorithm as a dynamic one: the same values.
+    #[test]
+    fn fixed_and_dynamic_matrices_agree_to_the_bit() {
+        let tensor = Matrix3::new(2.0, 0.3, 0.1, 0.3, 1.5, 0.2, 0.1, 0.2, 1.0);
+        let dynamic = DMatrix::from_row_slice(3, 3, tensor.transpose().as_slice());
+        assert_eq!(
+            symmetric_eigenvalues(&tensor).unwrap().as_slice(),
+            symmetric_eigenvalues(&dynamic).unwrap().as_slice()
+        );
+        assert_eq!(
+            symmetric_eigenvalues(&tensor).unwrap(),
+            tensor.symmetric_eigenvalues()
+        );
+        assert_eq!(complex_eigenvalues(tensor).unwrap(), tensor.complex_eigenvalues());
     }
 }

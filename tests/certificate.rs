@@ -210,7 +210,7 @@ fn perron_pair_is_the_rightmost_eigenpair_with_a_positive_vector() {
     let mut rng = StdRng::seed_from_u64(11);
     for _ in 0..500 {
         let a = random_metzler(&mut rng, 1e3);
-        let (mu, pi) = perron_pair(&a);
+        let (mu, pi) = perron_pair(&a).unwrap();
         let rightmost = a
             .complex_eigenvalues()
             .iter()
@@ -233,7 +233,7 @@ fn perron_pair_is_the_rightmost_eigenpair_with_a_positive_vector() {
 fn settling_time_bounds_the_comparison_solution_and_improves_on_perron() {
     let (a, b) = hand_made_system();
     let y_inf = -a.try_inverse().unwrap() * b;
-    let (mu, pi) = perron_pair(&a);
+    let (mu, pi) = perron_pair(&a).unwrap();
     for scale in [2.0, 10.0, 100.0] {
         let y0 = y_inf * scale + Vector3::new(0.0, 0.0, scale * 0.01);
         let c = (1.0 + ETA) * y_inf[0];

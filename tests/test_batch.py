@@ -72,6 +72,22 @@ def test_a_batch_gives_what_a_process_per_run_gives(robofmu, system, tmp_path):
     assert answers[-1] == {"error": "line 8: not JSON: expected ident at line 1 column 2"}
 
 
+def test_a_line_longer_than_a_mebibyte_is_refused_by_its_number(robofmu, system, tmp_path):
+    # The runs before it are answered; the line is read only up to its limit, so a stream
+    # without line breaks (/dev/zero) ends at once too.
+    runs = tmp_path / "runs.jsonl"
+    runs.write_text(json.dumps({"key": "first", "stop": 0.01}) + "\n" + "x" * (2 << 20) + "\n{}\n")
+    batch = subprocess.run([str(robofmu), "simulate", str(system), "--batch", str(runs)], capture_output=True,
+                           text=True, timeout=60)
+    assert batch.returncode == 1, batch.stderr
+    assert [json.loads(line)["key"] for line in batch.stdout.splitlines()] == ["first"]
+    assert "line 2 is longer than 1048576 bytes" in batch.stderr, batch.stderr
+    with open("/dev/zero", "rb") as zeros:
+        endless = subprocess.run([str(robofmu), "simulate", str(system), "--batch", "-"], stdin=zeros,
+                                 capture_output=True, text=True, timeout=60)
+    assert endless.returncode == 1 and "line 1 is longer than 1048576 bytes" in endless.stderr, endless.stderr
+
+
 def rss_kib(pid):
     with open(f"/proc/{pid}/status") as status:
         return next(int(line.split()[1]) for line in status if line.startswith("VmRSS:"))

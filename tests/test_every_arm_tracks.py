@@ -105,6 +105,11 @@ def test_gains_past_the_step_limit_are_named_and_refused_with_strict(robofmu, ex
     gains = [arg for i in range(1, 7) for arg in ("--set", f"PiDrive.gamma[{i}]=10")]
     summary, _ = simulate(robofmu, system, "--stop", 0.01, *gains)
     assert any("past its step limit" in w and "wrist_3_joint" in w for w in summary["start_warnings"]), summary
+    # Gauss-Seidel's limit is exact; Jacobi's is sufficient only, so past it the loop is not shown stable.
+    assert any("so the loop is unstable" in w for w in summary["start_warnings"]), summary
+    jacobi, _ = simulate(robofmu, system, "--stop", 0.01, "--master", "jacobi", *gains)
+    assert any("past its step limit" in w and "no longer shown stable" in w and "unstable" not in w
+               for w in jacobi["start_warnings"]), jacobi
     strict = checked_run([robofmu, "simulate", system, "--stop", 0.01, "--strict", *gains], allowed=(1,))
     assert "past its step limit" in strict.stderr and "--strict" in strict.stderr
     default, _ = simulate(robofmu, system, "--stop", 0.01)

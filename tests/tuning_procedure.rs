@@ -131,7 +131,7 @@ fn lambda1_paper_is_p1s_least_eigenvalue_and_positive_exactly_when_39_holds() {
         let alpha_39 = 2.0 * kp * lmin / (lmax * lmax - lmin * lmin);
         for factor in [0.01, 0.5, 0.99, 1.01, 2.0, 100.0] {
             let alpha = factor * alpha_39;
-            let lambda1 = lambda1_paper(alpha, kp, lmin, lmax);
+            let lambda1 = lambda1_paper(alpha, kp, lmin, lmax).unwrap();
             let (expected, scale) = lambda1_paper_closed_form(alpha, kp, lmin, lmax);
             assert!(
                 (lambda1 - expected).abs() <= 1e-13 * scale,

@@ -1,6 +1,7 @@
 //! Subcommands and what they share: loading the robot, reading vectors, failing.
 
 pub mod animate;
+pub mod bounded_lines;
 pub mod bounds;
 pub mod certificate;
 pub mod export;

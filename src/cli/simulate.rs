@@ -1,6 +1,7 @@
 //! `robofmu simulate`: runs an SSP system of FMI 2.0 and 3.0 Co-Simulation FMUs.
 
 use super::animate::write_page;
+use super::bounded_lines::next_line;
 use super::progress_bar::with_progress;
 use super::{USAGE_ERROR, fail};
 use robofmu::contract::DesignFile;
@@ -201,7 +202,7 @@ fn run_batch(args: &SimulateArgs, runs: &Path) -> ExitCode {
         Err(SimulateError::Usage(message)) => return fail(message, USAGE_ERROR),
         Err(SimulateError::Failed(message)) => return fail(message, 1),
     };
-    let input: Box<dyn BufRead> = if runs == Path::new("-") {
+    let mut input: Box<dyn BufRead> = if runs == Path::new("-") {
         Box::new(std::io::stdin().lock())
     } else {
         match std::fs::File::open(runs) {
@@ -211,10 +212,11 @@ fn run_batch(args: &SimulateArgs, runs: &Path) -> ExitCode {
     };
     let mut out = std::io::stdout().lock();
     let mut designs: HashMap<PathBuf, DesignFile> = HashMap::new();
-    for (k, line) in input.lines().enumerate() {
-        let line = match line {
-            Ok(line) => line,
-            Err(e) => return fail(format!("{}: line {}: {e}", runs.display(), k + 1), 1),
+    for k in 0.. {
+        let line = match next_line(&mut *input, k + 1) {
+            Ok(Some(line)) => line,
+            Ok(None) => break,
+            Err(e) => return fail(format!("{}: {e}", runs.display()), 1),
         };
         if line.trim().is_empty() {
             continue;

@@ -67,6 +67,7 @@ impl Conditioning {
                 self.scaled.row_mut(j).scale_mut(1.0 / self.length);
             }
         }
+        // A finite Jacobian converges; one that does not is unusable here, like a singularity.
         let singular = singular_values(&self.scaled).ok()?;
         Some(singular.min() / singular.max())
     }

@@ -124,7 +124,12 @@ impl ExportPlan {
             }
         };
         Ok(ExportPlan {
-            friction_substep: friction_substep(robot, &mut ws, &parameters.q0),
+            friction_substep: friction_substep(robot, &mut ws, &parameters.q0).map_err(|e| {
+                InputError::Failed(format!(
+                    "{}: the RK4 substep that damps the friction at q0 = {:?}: {e}",
+                    robot.name, parameters.q0
+                ))
+            })?,
             stop: request.stop.unwrap_or_else(|| default_stop_time(parameters)),
             name,
             task,

@@ -172,7 +172,8 @@ pub fn practical(
     };
     let guarantee = paper(Some(ki), progress);
     let guarantee_lowered_ki = (ki >= ki_max).then(|| paper(None, progress));
-    let lambda1_paper = lambda1_paper(alpha, kp_min, bounds.mass_min.value, bounds.mass_max.value);
+    let lambda1_paper = lambda1_paper(alpha, kp_min, bounds.mass_min.value, bounds.mass_max.value)
+        .map_err(|e| e.to_string())?;
     let request = CertificateRequest {
         tube,
         free_joint_radius: FREE_JOINT_BOX,

@@ -254,7 +254,9 @@ impl<I: Importer> Instance<I> {
         match self.state {
             State::InitializationMode | State::Instantiated => {
                 check_values(self.unit.as_ref(), &self.values)?;
-                self.unit.initialize(&mut self.values, self.time, &mut log);
+                self.unit
+                    .initialize(&mut self.values, self.time, &mut log)
+                    .map_err(error)?;
             }
             _ => self.unit.update_outputs(&mut self.values, self.time, &mut log),
         }
@@ -549,7 +551,7 @@ impl<I: Importer> Instance<I> {
         self.stop_time = snapshot.stop_time;
         self.outputs_stale = snapshot.outputs_stale;
         self.values.clone_from(&snapshot.values);
-        self.unit.apply_parameters(&self.values);
+        self.unit.apply_parameters(&self.values).map_err(error)?;
         Ok(Status::Ok)
     }
 

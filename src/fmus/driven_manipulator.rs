@@ -133,14 +133,16 @@ impl Unit for DrivenManipulator {
         self.plant.check(v)
     }
 
-    fn apply_parameters(&mut self, v: &Values) {
+    fn apply_parameters(&mut self, v: &Values) -> Result<(), String> {
         self.plant.apply(&mut self.robot, v);
+        Ok(())
     }
 
-    fn initialize(&mut self, v: &mut Values, time: f64, log: &mut dyn Log) {
+    fn initialize(&mut self, v: &mut Values, time: f64, log: &mut dyn Log) -> Result<(), String> {
         self.plant.initialize(&mut self.robot, v, time, log);
         self.gains.start_integral(v, &self.xi);
         self.update_outputs(v, time, log);
+        Ok(())
     }
 
     fn update_outputs(&mut self, v: &mut Values, _time: f64, _log: &mut dyn Log) {

@@ -3,6 +3,7 @@ use super::rosenbrock::{JointForces, Ros2, StepControl};
 use super::{Log, Unit};
 use crate::contract::signals::{LIMIT_INPUT_TORQUE, MAX_RK4_STEP, NEXT_SUBSTEP, TAU, TOLERANCE};
 use crate::contract::{LoopParameters, Signal, TableBuilder, Values, VariableTable};
+use crate::decompositions::{NotConverged, symmetric_eigenvalues};
 use crate::dynamics::{aba, crba};
 use crate::model::Robot;
 use crate::workspace::Workspace;
@@ -106,10 +107,10 @@ impl JointForces for HeldTorque<'_> {
 pub const RK4_FRICTION_MARGIN: f64 = 1.39;
 
 /// The substep below which RK4 damps the friction modes at q: 1.39 / lambda_max(M^-1 D_f).
-pub fn friction_substep(robot: &Robot, ws: &mut Workspace, q: &[f64]) -> f64 {
+pub fn friction_substep(robot: &Robot, ws: &mut Workspace, q: &[f64]) -> Result<f64, NotConverged> {
     let n = robot.dof();
     let Some(factor) = crba(robot, ws, q).clone().cholesky() else {
-        return f64::INFINITY;
+        return Ok(f64::INFINITY);
     };
     // lambda(M^-1 D) = lambda(L^-1 D L^-T) with M = L L^T.
     let damping = DMatrix::from_diagonal(&DVector::from_iterator(
@@ -118,16 +119,14 @@ pub fn friction_substep(robot: &Robot, ws: &mut Workspace, q: &[f64]) -> f64 {
     ));
     let l = factor.l();
     let Some(l_inverse) = l.try_inverse() else {
-        return f64::INFINITY;
+        return Ok(f64::INFINITY);
     };
-    let fastest = (&l_inverse * damping * l_inverse.transpose())
-        .symmetric_eigenvalues()
-        .max();
-    if fastest > 0.0 {
+    let fastest = symmetric_eigenvalues(&(&l_inverse * damping * l_inverse.transpose()))?.max();
+    Ok(if fastest > 0.0 {
         RK4_FRICTION_MARGIN / fastest
     } else {
         f64::INFINITY
-    }
+    })
 }
 
 impl Unit for Manipulator {
@@ -145,15 +144,18 @@ impl Unit for Manipulator {
         self.plant.check(v)
     }
 
-    fn initialize(&mut self, v: &mut Values, time: f64, log: &mut dyn Log) {
+    fn initialize(&mut self, v: &mut Values, time: f64, log: &mut dyn Log) -> Result<(), String> {
         self.plant.initialize(&mut self.robot, v, time, log);
-        self.apply_parameters(v);
+        self.apply_parameters(v)
     }
 
-    fn apply_parameters(&mut self, v: &Values) {
+    /// At initialization and restore only: the substep takes an eigendecomposition.
+    fn apply_parameters(&mut self, v: &Values) -> Result<(), String> {
         self.plant.apply(&mut self.robot, v);
         let q = v.reals[self.plant.q.clone()].to_vec();
-        self.friction_substep = friction_substep(&self.robot, &mut self.ws, &q);
+        self.friction_substep = friction_substep(&self.robot, &mut self.ws, &q)
+            .map_err(|error| format!("the RK4 substep that damps the friction at q = {q:?}: {error}"))?;
+        Ok(())
     }
 
     fn update_outputs(&mut self, _values: &mut Values, _time: f64, _log: &mut dyn Log) {}

@@ -51,12 +51,15 @@ pub trait Unit: Send {
     /// tunable parameter changes. The message names the parameter and the rule.
     fn check_parameters(&self, values: &Values) -> Result<(), String>;
 
-    /// Sets the initial state from the parameters (exitInitializationMode).
-    fn initialize(&mut self, values: &mut Values, time: f64, log: &mut dyn Log);
+    /// Sets the initial state from the parameters (exitInitializationMode). An error
+    /// message says what the parameters make impossible to derive.
+    fn initialize(&mut self, values: &mut Values, time: f64, log: &mut dyn Log) -> Result<(), String>;
 
     /// Brings what the unit derives from its fixed parameters (gravity, drive trains)
     /// up to date with `values`, after an FMU state was restored.
-    fn apply_parameters(&mut self, _values: &Values) {}
+    fn apply_parameters(&mut self, _values: &Values) -> Result<(), String> {
+        Ok(())
+    }
 
     /// Brings the outputs up to date with the inputs at `time` (direct feedthrough).
     fn update_outputs(&mut self, values: &mut Values, time: f64, log: &mut dyn Log);

@@ -65,9 +65,10 @@ impl Unit for PiDrive {
         self.limit.check(v)
     }
 
-    fn initialize(&mut self, values: &mut Values, time: f64, log: &mut dyn Log) {
+    fn initialize(&mut self, values: &mut Values, time: f64, log: &mut dyn Log) -> Result<(), String> {
         self.gains.start_integral(values, &self.xi);
         self.update_outputs(values, time, log);
+        Ok(())
     }
 
     fn update_outputs(&mut self, v: &mut Values, _time: f64, _log: &mut dyn Log) {

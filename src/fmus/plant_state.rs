@@ -10,6 +10,7 @@ use crate::contract::signals::{
     Q0, QD, QD0, VISCOUS,
 };
 use crate::contract::{LoopParameters, Signal, TableBuilder, Values};
+use crate::decompositions::symmetric_eigenvalues;
 use crate::model::Robot;
 use crate::spatial::Inertia;
 use nalgebra::{Matrix3, Vector3};
@@ -121,7 +122,11 @@ impl PlantState {
         let c = &v.reals[self.payload_com.clone()];
         let i = &v.reals[self.payload_inertia.clone()];
         let tensor = Matrix3::new(i[0], i[3], i[4], i[3], i[1], i[5], i[4], i[5], i[2]);
-        let moments = tensor.symmetric_eigenvalues();
+        let moments = symmetric_eigenvalues(&tensor).map_err(|error| {
+            format!(
+                "payload_inertia (ixx, iyy, izz, ixy, ixz, iyz) = {i:?} has no principal moments: {error}"
+            )
+        })?;
         let (smallest, largest) = (moments.min(), moments.max());
         let slack = 1e-12 * moments.iter().map(|m| m.abs()).sum::<f64>();
         if smallest < -slack || largest > moments.sum() - largest + slack {

@@ -212,8 +212,9 @@ impl Unit for Rmrc {
         Ok(())
     }
 
-    fn initialize(&mut self, values: &mut Values, time: f64, log: &mut dyn Log) {
+    fn initialize(&mut self, values: &mut Values, time: f64, log: &mut dyn Log) -> Result<(), String> {
         self.update_outputs(values, time, log);
+        Ok(())
     }
 
     fn update_outputs(&mut self, v: &mut Values, _time: f64, log: &mut dyn Log) {

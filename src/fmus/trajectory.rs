@@ -117,8 +117,9 @@ impl Unit for Trajectory {
         }
     }
 
-    fn initialize(&mut self, values: &mut Values, time: f64, log: &mut dyn Log) {
+    fn initialize(&mut self, values: &mut Values, time: f64, log: &mut dyn Log) -> Result<(), String> {
         self.update_outputs(values, time, log);
+        Ok(())
     }
 
     fn update_outputs(&mut self, v: &mut Values, time: f64, _log: &mut dyn Log) {

@@ -14,6 +14,9 @@ const INITIAL_DAMPING: f64 = 1e-6;
 const DAMPING_FACTOR: f64 = 10.0;
 /// Above this damping the step is negligible: the solver is stuck.
 const MAX_DAMPING: f64 = 1e12;
+/// Most waypoints [`InverseKinematics::follow`] solves: 200 m at the 0.02 its callers
+/// step by, farther than any arm reaches; a farther target is refused, not followed.
+pub const MAX_CONTINUATION_STEPS: usize = 10_000;
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum IkError {
@@ -31,6 +34,11 @@ pub enum IkError {
         residual: f64,
     },
     Rpy(RpySingularity),
+    /// The target is more than [`MAX_CONTINUATION_STEPS`] steps of `max_step` away.
+    TooFar {
+        distance: f64,
+        max_step: f64,
+    },
 }
 
 impl fmt::Display for IkError {
@@ -51,6 +59,10 @@ impl fmt::Display for IkError {
                 "inverse kinematics needs joint '{joint}' beyond its limits [{lower}, {upper}] (it stopped at {q}, task error {residual:.3e})"
             ),
             IkError::Rpy(singular) => singular.fmt(f),
+            IkError::TooFar { distance, max_step } => write!(
+                f,
+                "the inverse kinematics target is {distance:.4e} (task units) from the tip, more than {MAX_CONTINUATION_STEPS} continuation steps of {max_step}: a target must lie within the arm's reach"
+            ),
         }
     }
 }
@@ -238,7 +250,11 @@ impl InverseKinematics {
         let start = self.task.x.clone();
         task_error(space, target, &start, &mut self.error);
         let distance = self.error.norm();
-        let steps = (distance / max_step).ceil().max(1.0) as usize;
+        let steps = (distance / max_step).ceil().max(1.0);
+        if steps > MAX_CONTINUATION_STEPS as f64 {
+            return Err(IkError::TooFar { distance, max_step });
+        }
+        let steps = steps as usize;
         let delta = self.error.clone();
         let mut residual = 0.0;
         for k in 1..=steps {

@@ -9,7 +9,9 @@ use super::model::parse_fmi2;
 pub use super::model::{Model, ValueType};
 use super::model_fmi3::{Layout, parse_fmi3};
 use super::unpacked::unpack;
+use crate::bounded_file::read_text;
 use crate::contract::SETTINGS_FILE;
+use crate::model::input_limits::MAX_INPUT_FILE_BYTES;
 use crate::xml_tree::parse_xml;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
@@ -124,7 +126,7 @@ fn instantiate_error(at: &str, name: &str, call: &str, error: fmi::Error) -> Str
 }
 
 fn read_description(directory: &Path, at: &str) -> Result<String, String> {
-    std::fs::read_to_string(directory.join("modelDescription.xml"))
+    read_text(&directory.join("modelDescription.xml"), MAX_INPUT_FILE_BYTES)
         .map_err(|e| format!("{at}: cannot read modelDescription.xml: {e}"))
 }
 
@@ -196,9 +198,12 @@ impl Fmu {
                 "{at}: the FMU is FMI {version}; this master runs FMI 2.0 and 3.0 Co-Simulation FMUs"
             ));
         };
-        model.settings = std::fs::read_to_string(directory.join("resources").join(SETTINGS_FILE))
-            .ok()
-            .and_then(|text| serde_json::from_str(&text).ok());
+        model.settings = read_text(
+            &directory.join("resources").join(SETTINGS_FILE),
+            MAX_INPUT_FILE_BYTES,
+        )
+        .ok()
+        .and_then(|text| serde_json::from_str(&text).ok());
         Ok(Fmu {
             import,
             model: Arc::new(model),

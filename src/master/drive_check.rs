@@ -6,9 +6,11 @@
 use super::Scheme;
 use super::component::{Component, ValueType};
 use super::parameters::Assignment;
+use crate::bounded_file::read_text;
 use crate::contract::{CheckedResources, Start, URDF_FILE, UnitKind, pi_totals};
 use crate::defaults::StepLimits;
 use crate::model::Robot;
+use crate::model::input_limits::{MAX_INPUT_FILE_BYTES, MAX_URDF_BYTES};
 use crate::workspace::Workspace;
 
 /// The last value `assignments` give `name` of component c.
@@ -123,11 +125,14 @@ pub struct StepLimitMemo {
 /// The robot of the plant's resources, with its drive trains.
 fn plant_robot(plant: &Component) -> Result<Robot, String> {
     let resources = plant.directory.join("resources");
-    let read = |file: &str| {
-        std::fs::read_to_string(resources.join(file))
+    let read = |file: &str, limit| {
+        read_text(&resources.join(file), limit)
             .map_err(|e| format!("component '{}': cannot read resources/{file}: {e}", plant.name))
     };
-    let checked = CheckedResources::read(&read(crate::contract::SETTINGS_FILE)?, &read(URDF_FILE)?)?;
+    let checked = CheckedResources::read(
+        &read(crate::contract::SETTINGS_FILE, MAX_INPUT_FILE_BYTES)?,
+        &read(URDF_FILE, MAX_URDF_BYTES)?,
+    )?;
     let mut robot = checked.robot;
     robot
         .set_drives(&checked.settings.drives)
@@ -211,8 +216,15 @@ fn violation(robot: &mut Robot, step: f64, scheme: Scheme, values: [&Vec<f64>; 6
     let mass = crate::dynamics::crba(robot, &mut ws, q);
     let rate = |i: usize| (kp_total[i] - viscous[i]).max(0.0) / mass[(i, i)];
     let fastest = (0..n).max_by(|&a, &b| rate(a).total_cmp(&rate(b))).unwrap_or(0);
+    // The Gauss-Seidel limit is exact; the Jacobi one only sufficient (see step_limit.rs).
+    let verdict = match scheme {
+        Scheme::GaussSeidel => "so the loop is unstable",
+        Scheme::Jacobi => {
+            "where the loop is no longer shown stable (the Jacobi limit is sufficient, P < I: exact for one joint without friction, below the true limit otherwise)"
+        }
+    };
     Some(format!(
-        "the drive gains put the separate PiDrive + Manipulator pair past its step limit: h = {step} s >= {limit:.3e} s ({} master, at q0), so the loop is unstable; joint '{}' (Kp[{}] = {:.4e} against M_ii = {:.3e}) has the fastest velocity loop. Lower its gain, shorten the step, or run the DrivenSystem, whose plant integrates the drive inside",
+        "the drive gains put the separate PiDrive + Manipulator pair past its step limit: h = {step} s >= {limit:.3e} s ({} master, at q0), {verdict}; joint '{}' (Kp[{}] = {:.4e} against M_ii = {:.3e}) has the fastest velocity loop. Lower its gain, shorten the step, or run the DrivenSystem, whose plant integrates the drive inside",
         scheme.name(),
         robot.joints[fastest].name,
         fastest + 1,

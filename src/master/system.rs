@@ -6,6 +6,8 @@
 use super::SimulateError;
 use super::component::{Component, Fmu};
 use super::unpacked::{Unpacked, unpack};
+use crate::bounded_file::read_text;
+use crate::model::input_limits::MAX_INPUT_FILE_BYTES;
 use crate::ssp::{
     MappedParameter, MappingSource, ParameterBinding, ParameterValues, SSD_FILE, SystemDescription,
     UnitDefinition, map_parameters, read_parameter_mapping, read_parameter_set, read_system,
@@ -74,7 +76,7 @@ impl Location {
                 None => format!("{} does not exist, the {what}", path.display()),
             });
         }
-        std::fs::read_to_string(&path)
+        read_text(&path, MAX_INPUT_FILE_BYTES)
             .map_err(|e| format!("{}: cannot read the {what}: {e}", self.name(relative)))
     }
 }
@@ -177,8 +179,8 @@ fn bound_values(location: &Location, binding: &ParameterBinding, owner: &str) ->
 pub fn load_system(path: &Path) -> Result<LoadedSystem, SimulateError> {
     let location = locate(path)?;
     let at = path.display().to_string();
-    let text =
-        std::fs::read_to_string(&location.ssd).map_err(|e| format!("{at}: cannot read {SSD_FILE}: {e}"))?;
+    let text = read_text(&location.ssd, MAX_INPUT_FILE_BYTES)
+        .map_err(|e| format!("{at}: cannot read {SSD_FILE}: {e}"))?;
     let description = read_system(&text, &format!("{at}: {SSD_FILE}"))?;
     if description.components.is_empty() {
         return Err(format!("{at}: the system has no components").into());

@@ -1,5 +1,6 @@
 use super::close_names::did_you_mean;
 use super::input_limits::{MAX_NAME_BYTES, MAX_URDF_BYTES, PhysicalRange};
+use crate::decompositions::NotConverged;
 use std::path::PathBuf;
 use thiserror::Error;
 
@@ -57,6 +58,8 @@ pub enum ModelError {
         "link '{link}' has principal moments {moments:?} that violate the triangle inequality (each must be <= the sum of the other two)"
     )]
     InertiaTriangle { link: String, moments: [f64; 3] },
+    #[error("link '{link}' has an inertia whose principal moments could not be computed: {error}")]
+    InertiaNotConverged { link: String, error: NotConverged },
     #[error("{element} = {value:e} is outside the physical range robofmu accepts, {range}")]
     OutOfRange {
         element: String,

@@ -70,7 +70,7 @@ pub const MAX_NAME_BYTES: usize = 256;
 /// The largest URDF file (bytes): a 1000-link chain takes under 1 MB.
 pub const MAX_URDF_BYTES: u64 = 32 << 20;
 /// The largest other input file: export.json, a drive file, a trajectory table, a runs
-/// file (bytes).
+/// file, a system's .ssd, .ssv and .ssm, an FMU's modelDescription.xml (bytes).
 pub const MAX_INPUT_FILE_BYTES: u64 = 64 << 20;
 
 /// `value` (named by `element`) is finite and within `range`; `infinite_is_none` lets

@@ -4,6 +4,7 @@
 //! its bound and the tensor rebuilt from its principal axes. A larger break is refused.
 
 use super::{ModelError, ModelWarning};
+use crate::decompositions::symmetric_eigen;
 use nalgebra::{Matrix3, Vector3};
 
 /// A break this small, relative to the largest moment, is the eigen-solver's own rounding:
@@ -25,7 +26,10 @@ pub(super) fn physical_tensor(
         return Ok((*tensor, None));
     }
     // Decomposed scaled to entries of at most 1, so that tiny links do not underflow.
-    let eigen = (tensor / scale).symmetric_eigen();
+    let eigen = symmetric_eigen(tensor / scale).map_err(|error| ModelError::InertiaNotConverged {
+        link: link.into(),
+        error,
+    })?;
     let written = eigen.eigenvalues * scale;
     let solver = SOLVER_ROUNDING * written.amax();
     let printed = PRINTED_ROUNDING.max(PRINTED_RELATIVE_ROUNDING * written.max());

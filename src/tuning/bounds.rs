@@ -160,11 +160,7 @@ impl FigureSource for PaperFigures {
     ) -> Result<ConfigurationFigures, RegionError> {
         self.evaluator
             .evaluate(robot, ws, &point.q)
-            .map_err(|singular| RegionError::RpySingularity {
-                t: point.t,
-                pitch: singular.pitch,
-                radius: self.radius,
-            })
+            .map_err(|singular| singular.at(point, self.radius))
     }
 }
 

@@ -1,5 +1,7 @@
+use super::certificate::MotionSingularity;
+use crate::decompositions::symmetric_eigenvalues;
 use crate::dynamics::{coriolis_matrix, crba, gravity};
-use crate::kinematics::{RpySingularity, TaskKinematics, TaskSpace};
+use crate::kinematics::{TaskKinematics, TaskSpace};
 use crate::model::Robot;
 use crate::workspace::Workspace;
 use nalgebra::{DMatrix, DVector};
@@ -72,9 +74,10 @@ impl FigureEvaluator {
         robot: &Robot,
         ws: &mut Workspace,
         q: &[f64],
-    ) -> Result<ConfigurationFigures, RpySingularity> {
+    ) -> Result<ConfigurationFigures, MotionSingularity> {
         let n = robot.dof();
-        let mass = crba(robot, ws, q).symmetric_eigenvalues();
+        let mass = symmetric_eigenvalues(crba(robot, ws, q))
+            .map_err(MotionSingularity::not_converged("lambda{M}"))?;
         let gravity_norm = gravity(robot, ws, q).norm();
 
         self.coriolis_gram.fill(0.0);
@@ -85,9 +88,12 @@ impl FigureEvaluator {
         }
 
         self.direction.fill(0.0);
-        self.task.compute(robot, ws, q, &self.direction)?;
+        self.task
+            .compute(robot, ws, q, &self.direction)
+            .map_err(MotionSingularity::Rpy)?;
         let jacobian_gram = &self.task.jacobian * self.task.jacobian.transpose();
-        let singular_squared = jacobian_gram.symmetric_eigenvalues();
+        let singular_squared =
+            symmetric_eigenvalues(&jacobian_gram).map_err(MotionSingularity::not_converged("sigma{J}"))?;
 
         self.hessian_gram.fill(0.0);
         // Every drift below is at this q, whose kinematics `ws` keeps.
@@ -112,10 +118,14 @@ impl FigureEvaluator {
         }
 
         let sigma_min_squared = singular_squared.min();
+        let coriolis =
+            symmetric_eigenvalues(&self.coriolis_gram).map_err(MotionSingularity::not_converged("kC"))?;
+        let jacobian_rate =
+            symmetric_eigenvalues(&self.hessian_gram).map_err(MotionSingularity::not_converged("kdJ"))?;
         Ok(ConfigurationFigures {
             mass_min: mass.min(),
             mass_max: mass.max(),
-            coriolis: self.coriolis_gram.symmetric_eigenvalues().max().max(0.0).sqrt(),
+            coriolis: coriolis.max().max(0.0).sqrt(),
             gravity: gravity_norm,
             jacobian: singular_squared.max().max(0.0).sqrt(),
             pseudo_inverse: if sigma_min_squared > 0.0 {
@@ -123,7 +133,7 @@ impl FigureEvaluator {
             } else {
                 f64::INFINITY
             },
-            jacobian_rate: self.hessian_gram.symmetric_eigenvalues().max().max(0.0).sqrt(),
+            jacobian_rate: jacobian_rate.max().max(0.0).sqrt(),
         })
     }
 

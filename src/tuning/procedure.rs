@@ -1,4 +1,5 @@
 use super::bounds::RegionBounds;
+use crate::decompositions::{NotConverged, symmetric_eigenvalues};
 use nalgebra::{Matrix2, Matrix3};
 
 /// The designer's free choices (steps 1, 2, 4 and 7 of the paper's section 4.3).
@@ -126,6 +127,19 @@ pub enum DesignError {
         "no gains reach the ultimate bound c <= {target} with sigma inside the tube: the best found has c = {c} (gamma = {gamma}); give a larger --c or --tube, or a smaller --z0"
     )]
     TargetUnreached { target: f64, c: f64, gamma: f64 },
+    /// The eigenvalues of one of the procedure's small matrices did not converge.
+    #[error("{figure} could not be computed from the region bounds: {error}")]
+    NotConverged {
+        figure: &'static str,
+        error: NotConverged,
+    },
+}
+
+impl DesignError {
+    /// The error of the decomposition that gives `figure`.
+    fn not_converged(figure: &'static str) -> impl Fn(NotConverged) -> Self {
+        move |error| DesignError::NotConverged { figure, error }
+    }
 }
 
 /// (40)'s ki_max = 2 kp^2 lambda_min{M} / (lambda_max{M}^2 - lambda_min{M}^2).
@@ -155,8 +169,8 @@ pub fn task_gain_min(kj: f64, kp: f64) -> f64 {
 /// sharper `lambda1` of NOTES.md writes V = |x~|^2 / 2 + alpha kp |xi|^2 + phi' M phi / 2,
 /// phi = alpha xi + v~, and bounds only phi' M phi >= lmin |phi|^2: its block has
 /// alpha lmin / 2 off the diagonal and no lmax at all.
-pub fn lambda1_paper(alpha: f64, kp: f64, lmin: f64, lmax: f64) -> f64 {
-    Matrix3::new(
+pub fn lambda1_paper(alpha: f64, kp: f64, lmin: f64, lmax: f64) -> Result<f64, DesignError> {
+    let p1 = Matrix3::new(
         0.5,
         0.0,
         0.0,
@@ -166,9 +180,10 @@ pub fn lambda1_paper(alpha: f64, kp: f64, lmin: f64, lmax: f64) -> f64 {
         0.0,
         -0.5 * alpha * lmax,
         0.5 * lmin,
-    )
-    .symmetric_eigenvalues()
-    .min()
+    );
+    let eigenvalues =
+        symmetric_eigenvalues(&p1).map_err(DesignError::not_converged("lambda_min{P1} of (38)"))?;
+    Ok(eigenvalues.min())
 }
 
 /// The paper's tuning procedure (section 4.3, steps 1-11) with the corrections of
@@ -245,15 +260,18 @@ pub fn design_diagonal(
     }
 
     // Step 6.
-    let lambda1_paper = lambda1_paper(alpha, kp, lmin, lmax);
+    let lambda1_paper = lambda1_paper(alpha, kp, lmin, lmax)?;
     let lower_block = Matrix2::new(
         alpha * kp + 0.5 * alpha * alpha * lmin,
         0.5 * alpha * lmin,
         0.5 * alpha * lmin,
         0.5 * lmin,
     );
-    let lambda1 = lower_block.symmetric_eigenvalues().min().min(0.5);
-    let lambda2 = Matrix3::new(
+    let lambda1 = symmetric_eigenvalues(&lower_block)
+        .map_err(DesignError::not_converged("lambda1"))?
+        .min()
+        .min(0.5);
+    let upper_block = Matrix3::new(
         0.5,
         0.0,
         0.0,
@@ -263,11 +281,13 @@ pub fn design_diagonal(
         0.0,
         0.5 * alpha * lmax,
         0.5 * lmax,
-    )
-    .symmetric_eigenvalues()
-    .max();
-    let lambda3 = Matrix3::new(lk, 0.0, -0.5 * kj, 0.0, alpha * ki, 0.0, -0.5 * kj, 0.0, kp)
-        .symmetric_eigenvalues()
+    );
+    let lambda2 = symmetric_eigenvalues(&upper_block)
+        .map_err(DesignError::not_converged("lambda2"))?
+        .max();
+    let decay = Matrix3::new(lk, 0.0, -0.5 * kj, 0.0, alpha * ki, 0.0, -0.5 * kj, 0.0, kp);
+    let lambda3 = symmetric_eigenvalues(&decay)
+        .map_err(DesignError::not_converged("lambda3"))?
         .min();
 
     // Step 5. kdJp = kdjp_fixed + kdjp_slope b for |z| <= b.

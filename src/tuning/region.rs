@@ -1,4 +1,5 @@
 use crate::control::trajectory::Trajectory;
+use crate::decompositions::NotConverged;
 use crate::kinematics::{IkError, InverseKinematics, Reach, TaskSpace};
 use crate::model::Robot;
 use crate::workspace::Workspace;
@@ -47,6 +48,13 @@ pub enum RegionError {
         sigma_min: f64,
         jacobian: f64,
     },
+    /// The decomposition that gives `figure` did not converge at a region point.
+    NotConverged {
+        t: f64,
+        q: Vec<f64>,
+        figure: &'static str,
+        error: Box<NotConverged>,
+    },
 }
 
 impl fmt::Display for RegionError {
@@ -89,6 +97,10 @@ impl fmt::Display for RegionError {
                 "the tube reaches a kinematic singularity: at t = {t:.6} s, q = {q:.6?}, sigma_min(J) = {sigma_min:.3e} is below {} kJ = {:.3e}; use a smaller --tube or move the trajectory away from it",
                 super::SINGULAR_RATIO,
                 super::SINGULAR_RATIO * jacobian
+            ),
+            RegionError::NotConverged { t, q, figure, error } => write!(
+                f,
+                "the figure {figure} of the region point t = {t:.6} s, q = {q:.6?} could not be computed: {error}; the robot's masses, lengths or limits give the dynamics there non-finite or extreme values"
             ),
         }
     }
@@ -255,6 +267,11 @@ fn out_of_reach(
 fn ik_failure(t: f64, offset: Vec<f64>, radius: f64, error: IkError) -> RegionError {
     match error {
         IkError::NoConvergence { residual } => RegionError::InverseKinematics { t, offset, residual },
+        IkError::TooFar { distance, .. } => RegionError::InverseKinematics {
+            t,
+            offset,
+            residual: distance,
+        },
         IkError::AtJointLimit { .. } => RegionError::JointLimit {
             t,
             offset,

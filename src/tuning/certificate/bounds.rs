@@ -1,5 +1,4 @@
 use super::figures::{Bound, CertificateFigureEvaluator, CertificateFigures};
-use super::ideal_motion::MotionSingularity;
 use crate::control::trajectory::Trajectory;
 use crate::kinematics::{TaskKinematics, TaskSpace};
 use crate::model::Robot;
@@ -112,19 +111,7 @@ impl FigureSource for CertificateSource<'_> {
     ) -> Result<CertificateFigures, RegionError> {
         self.evaluator
             .evaluate(robot, ws, self.trajectory, point.t, &point.q)
-            .map_err(|singular| match singular {
-                MotionSingularity::Rpy(rpy) => RegionError::RpySingularity {
-                    t: point.t,
-                    pitch: rpy.pitch,
-                    radius: self.radius,
-                },
-                MotionSingularity::Rank { jacobian } => RegionError::KinematicSingularity {
-                    t: point.t,
-                    q: point.q.clone(),
-                    sigma_min: 0.0,
-                    jacobian,
-                },
-            })
+            .map_err(|singular| singular.at(point, self.radius))
     }
 }
 

@@ -4,6 +4,7 @@ use super::comparison::{
     perron_pair, perron_settling_time, settling_time,
 };
 use super::figures::Bound;
+use crate::decompositions::NotConverged;
 use crate::tuning::{Extreme, FrictionBounds};
 use nalgebra::Vector3;
 use std::fmt;
@@ -107,6 +108,11 @@ pub enum CertificateError {
     },
     /// A region bound is infinite or NaN (e.g. a singular M).
     InfiniteBound { bound: Bound, extreme: Extreme },
+    /// The decomposition that gives `figure` did not converge.
+    NotConverged {
+        figure: &'static str,
+        error: NotConverged,
+    },
     /// (R1): a leading principal minor of -A is <= 0 (1: k - JPX/d, 2: the (X, Z)
     /// block, 3: -det A).
     SmallGain {
@@ -200,6 +206,10 @@ impl fmt::Display for CertificateError {
             CertificateError::LeavesTube { sigma_x, tube_radius } => write!(
                 f,
                 "the least invariant box leaves the tube (R3): sigma_x = {sigma_x:.6} >= rho = {tube_radius}; raise gamma, lower z0, or widen the tube (the bounds grow with it)"
+            ),
+            CertificateError::NotConverged { figure, error } => write!(
+                f,
+                "{figure} could not be computed: {error}; the region bounds hold non-finite or extreme values"
             ),
             CertificateError::FreeJointDrift { drift, radius } => write!(
                 f,
@@ -371,7 +381,10 @@ pub fn certify(
     };
     let a = &system.a;
     let y_inf = -a.lu().solve(&system.b).expect("(R1): A is nonsingular");
-    let (mu, pi) = perron_pair(a);
+    let (mu, pi) = perron_pair(a).map_err(|error| CertificateError::NotConverged {
+        figure: "the Perron pair of the comparison matrix A",
+        error,
+    })?;
     let theta = perron_excess(&system.y0, &y_inf, &pi);
     let c_x = (1.0 + ETA) * y_inf[0];
     let v_inf = system.v0 + system.v_row.dot(&y_inf);

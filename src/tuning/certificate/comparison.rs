@@ -1,5 +1,6 @@
 use super::bounds::CertificateBounds;
 use super::figures::Bound;
+use crate::decompositions::{NotConverged, complex_eigenvalues};
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 
 /// Points t1 of the sharper settling time's search (log-spaced over [1e-4, 40] / mu).
@@ -184,9 +185,8 @@ pub fn least_invariant_box(a: &Matrix3<f64>, b: &Vector3<f64>, y0: &Vector3<f64>
 
 /// The Perron pair of a Metzler, irreducible A: its rightmost eigenvalue -mu (real)
 /// and the eigenvector pi > 0 (max_i pi_i = 1), with A pi = -mu pi.
-pub fn perron_pair(a: &Matrix3<f64>) -> (f64, Vector3<f64>) {
-    let rightmost = a
-        .complex_eigenvalues()
+pub fn perron_pair(a: &Matrix3<f64>) -> Result<(f64, Vector3<f64>), NotConverged> {
+    let rightmost = complex_eigenvalues(*a)?
         .iter()
         .map(|l| l.re)
         .fold(f64::NEG_INFINITY, f64::max);
@@ -203,7 +203,7 @@ pub fn perron_pair(a: &Matrix3<f64>) -> (f64, Vector3<f64>) {
         .max_by(|u, w| u.norm().total_cmp(&w.norm()))
         .expect("three pairs");
     let pi = pi.map(f64::abs);
-    (-rightmost, pi / pi.max())
+    Ok((-rightmost, pi / pi.max()))
 }
 
 /// The solution Y(t) = y_inf + e^(A (t - t0)) (y0 - y_inf) of the comparison system at

@@ -1,5 +1,6 @@
 use super::ideal_motion::{IdealMotion, MotionSingularity};
 use crate::control::trajectory::Trajectory;
+use crate::decompositions::{singular_values, symmetric_eigenvalues};
 use crate::dynamics::{coriolis_matrix, crba, gravity};
 use crate::kinematics::TaskSpace;
 use crate::model::Robot;
@@ -177,18 +178,21 @@ impl std::ops::IndexMut<Bound> for CertificateFigures {
     }
 }
 
-/// The largest singular value.
-fn spectral_norm(a: &DMatrix<f64>) -> f64 {
+/// The largest singular value, `bound`'s figure.
+fn spectral_norm(bound: Bound, a: &DMatrix<f64>) -> Result<f64, MotionSingularity> {
     if a.is_empty() {
-        0.0
-    } else {
-        a.singular_values().max()
+        return Ok(0.0);
     }
+    let singular = singular_values(a).map_err(MotionSingularity::not_converged(bound.symbol()))?;
+    Ok(singular.max())
 }
 
-/// ||[B_1 .. B_r]|| = sqrt(lambda_max{sum_k B_k B_k^T}): bounds |sum_k u_k B_k w| / (|u| |w|)
-/// (Cauchy-Schwarz on u (x) w).
-fn unfolding_norm<'a>(slices: impl Iterator<Item = &'a DMatrix<f64>>) -> f64 {
+/// ||[B_1 .. B_r]|| = sqrt(lambda_max{sum_k B_k B_k^T}), `bound`'s figure: bounds
+/// |sum_k u_k B_k w| / (|u| |w|) (Cauchy-Schwarz on u (x) w).
+fn unfolding_norm<'a>(
+    bound: Bound,
+    slices: impl Iterator<Item = &'a DMatrix<f64>>,
+) -> Result<f64, MotionSingularity> {
     let mut gram: Option<DMatrix<f64>> = None;
     for b in slices {
         let term = b * b.transpose();
@@ -197,7 +201,12 @@ fn unfolding_norm<'a>(slices: impl Iterator<Item = &'a DMatrix<f64>>) -> f64 {
             None => term,
         });
     }
-    gram.map_or(0.0, |g| g.symmetric_eigenvalues().max().max(0.0).sqrt())
+    let Some(gram) = gram else {
+        return Ok(0.0);
+    };
+    let eigenvalues =
+        symmetric_eigenvalues(&gram).map_err(MotionSingularity::not_converged(bound.symbol()))?;
+    Ok(eigenvalues.max().max(0.0).sqrt())
 }
 
 /// G = dg/dq by central differences of g.
@@ -224,9 +233,9 @@ fn christoffel_bounds(
     q: &[f64],
     mass: DMatrix<f64>,
     u0: &DVector<f64>,
-) -> (f64, f64) {
+) -> Result<(f64, f64), MotionSingularity> {
     let Some(mass_factor) = mass.cholesky() else {
-        return (f64::INFINITY, f64::INFINITY);
+        return Ok((f64::INFINITY, f64::INFINITY));
     };
     let n = robot.dof();
     let mut unit = vec![0.0; n];
@@ -241,7 +250,10 @@ fn christoffel_bounds(
         .iter()
         .zip(u0.iter())
         .fold(DMatrix::zeros(n, n), |sum, (g, &u)| sum + g * u);
-    (unfolding_norm(christoffel.iter()), spectral_norm(&nominal))
+    Ok((
+        unfolding_norm(Bound::Christoffel, christoffel.iter())?,
+        spectral_norm(Bound::NominalChristoffel, &nominal)?,
+    ))
 }
 
 /// p0, L and the slices Q(e_i, .) of p = p0 + L x + Q[x], read exactly from p at x = 0,
@@ -310,44 +322,51 @@ impl CertificateFigureEvaluator {
         let u0 = jp * &motion.xd_dot;
 
         let mass = crba(robot, ws, q).clone();
-        f[Bound::MassMax] = mass.symmetric_eigenvalues().max();
-        f[Bound::Jacobian] = spectral_norm(j);
+        f[Bound::MassMax] = symmetric_eigenvalues(&mass)
+            .map_err(MotionSingularity::not_converged(Bound::MassMax.symbol()))?
+            .max();
+        f[Bound::Jacobian] = spectral_norm(Bound::Jacobian, j)?;
         f[Bound::Gravity] = motion.gravity.norm();
 
         let gravity_rate = gravity_rate(robot, ws, q);
-        f[Bound::GravityRate] = spectral_norm(&gravity_rate);
+        f[Bound::GravityRate] = spectral_norm(Bound::GravityRate, &gravity_rate)?;
         f[Bound::NominalGravityRate] = (&gravity_rate * &u0).norm();
-        f[Bound::GravityRateGain] = k * spectral_norm(&(&gravity_rate * jp));
+        f[Bound::GravityRateGain] = k * spectral_norm(Bound::GravityRateGain, &(&gravity_rate * jp))?;
 
         let djp = &motion.pseudo_inverse_derivatives;
-        f[Bound::PseudoInverseRate] = unfolding_norm(djp.iter());
+        f[Bound::PseudoInverseRate] = unfolding_norm(Bound::PseudoInverseRate, djp.iter())?;
         let nominal_rate = DMatrix::from_columns(&djp.iter().map(|d| d * &motion.xd_dot).collect::<Vec<_>>());
-        f[Bound::NominalPseudoInverseRate] = spectral_norm(&nominal_rate);
-        f[Bound::ProjectedTaskGain] = k * spectral_norm(&(jp * j));
-        f[Bound::PseudoInverseGain] = k * spectral_norm(jp);
+        f[Bound::NominalPseudoInverseRate] = spectral_norm(Bound::NominalPseudoInverseRate, &nominal_rate)?;
+        f[Bound::ProjectedTaskGain] = k * spectral_norm(Bound::ProjectedTaskGain, &(jp * j))?;
+        f[Bound::PseudoInverseGain] = k * spectral_norm(Bound::PseudoInverseGain, jp)?;
 
-        (f[Bound::Christoffel], f[Bound::NominalChristoffel]) = christoffel_bounds(robot, ws, q, mass, &u0);
+        (f[Bound::Christoffel], f[Bound::NominalChristoffel]) = christoffel_bounds(robot, ws, q, mass, &u0)?;
 
         let (p0, linear, quadratic) = torque_split(motion, robot, ws);
         f[Bound::NominalTorque] = p0.norm();
         f[Bound::NominalTaskTorque] = (j * &p0).norm();
-        f[Bound::TorqueGain] = spectral_norm(&linear);
-        f[Bound::TaskTorqueGain] = spectral_norm(&(j * &linear));
-        f[Bound::TorqueQuadratic] = unfolding_norm(quadratic.iter());
+        f[Bound::TorqueGain] = spectral_norm(Bound::TorqueGain, &linear)?;
+        f[Bound::TaskTorqueGain] = spectral_norm(Bound::TaskTorqueGain, &(j * &linear))?;
+        f[Bound::TorqueQuadratic] = unfolding_norm(Bound::TorqueQuadratic, quadratic.iter())?;
         let task_quadratic: Vec<DMatrix<f64>> = quadratic.iter().map(|b| j * b).collect();
-        f[Bound::TaskTorqueQuadratic] = unfolding_norm(task_quadratic.iter());
+        f[Bound::TaskTorqueQuadratic] = unfolding_norm(Bound::TaskTorqueQuadratic, task_quadratic.iter())?;
 
         let free = &self.free_joints;
         f[Bound::FreeGravity] = free
             .iter()
             .fold(0.0, |sum, &c| sum + motion.gravity[c].powi(2))
             .sqrt();
-        f[Bound::FreeColumns] =
-            spectral_norm(&DMatrix::from_fn(j.nrows(), free.len(), |r, c| j[(r, free[c])]));
+        f[Bound::FreeColumns] = spectral_norm(
+            Bound::FreeColumns,
+            &DMatrix::from_fn(j.nrows(), free.len(), |r, c| j[(r, free[c])]),
+        )?;
 
         let vd = motion.velocity_and_acceleration(&motion.task_error).0;
         f[Bound::TorqueRate] = self.nominal_torque_rate(robot, ws, trajectory, t, q, &vd)?;
-        f[Bound::TorqueSlope] = spectral_norm(&self.torque_slope(robot, ws, trajectory, t, q)?);
+        f[Bound::TorqueSlope] = spectral_norm(
+            Bound::TorqueSlope,
+            &self.torque_slope(robot, ws, trajectory, t, q)?,
+        )?;
         Ok(f)
     }
 

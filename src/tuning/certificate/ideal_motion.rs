@@ -1,17 +1,54 @@
 use crate::control::trajectory::Trajectory;
+use crate::decompositions::{NotConverged, singular_values};
 use crate::dynamics::{gravity, rnea};
 use crate::kinematics::{RpySingularity, TaskKinematics, TaskSpace, jacobian_derivatives, task_error};
 use crate::model::Robot;
+use crate::tuning::{RegionError, RegionPoint};
 use crate::workspace::Workspace;
 use nalgebra::{DMatrix, DVector};
 
-/// Why the ideal motion is undefined at a configuration.
+/// Why the ideal motion, or a figure of it, is undefined at a configuration.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum MotionSingularity {
     /// The pose task at pitch = +-pi/2.
     Rpy(RpySingularity),
     /// J J^T is not positive definite: J (of norm `jacobian`) has lost row rank.
     Rank { jacobian: f64 },
+    /// The decomposition that gives `figure` (e.g. "kJ", "lambda_min{M}") did not converge.
+    NotConverged {
+        figure: &'static str,
+        error: NotConverged,
+    },
+}
+
+impl MotionSingularity {
+    /// The error of a decomposition for `figure`.
+    pub fn not_converged(figure: &'static str) -> impl Fn(NotConverged) -> Self {
+        move |error| MotionSingularity::NotConverged { figure, error }
+    }
+
+    /// The region's error for this at `point` of the tube of `radius`.
+    pub fn at(self, point: &RegionPoint, radius: f64) -> RegionError {
+        match self {
+            MotionSingularity::Rpy(rpy) => RegionError::RpySingularity {
+                t: point.t,
+                pitch: rpy.pitch,
+                radius,
+            },
+            MotionSingularity::Rank { jacobian } => RegionError::KinematicSingularity {
+                t: point.t,
+                q: point.q.clone(),
+                sigma_min: 0.0,
+                jacobian,
+            },
+            MotionSingularity::NotConverged { figure, error } => RegionError::NotConverged {
+                t: point.t,
+                q: point.q.clone(),
+                figure,
+                error: Box::new(error),
+            },
+        }
+    }
 }
 
 /// The ideal RMRC motion through a region point (t, q) for the task gain K = k I
@@ -98,12 +135,11 @@ impl IdealMotion {
         task_error(self.task.space, &xd, &self.task.x, &mut self.task_error);
         self.jacobian.copy_from(&self.task.jacobian);
         let j = &self.jacobian;
-        let gram_inverse = (j * j.transpose())
-            .cholesky()
-            .ok_or_else(|| MotionSingularity::Rank {
-                jacobian: j.singular_values().max(),
-            })?
-            .inverse();
+        let Some(gram) = (j * j.transpose()).cholesky() else {
+            let norm = singular_values(j).map_err(MotionSingularity::not_converged("||J||"))?;
+            return Err(MotionSingularity::Rank { jacobian: norm.max() });
+        };
+        let gram_inverse = gram.inverse();
         self.pseudo_inverse = j.transpose() * &gram_inverse;
         let null_projector = DMatrix::identity(n, n) - &self.pseudo_inverse * j;
         let [product, transposed, projected, rate] = &mut self.scratch;
