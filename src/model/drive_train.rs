@@ -45,13 +45,14 @@ impl DriveTrain {
     /// The friction torque tau_f(qd) the joint loses at speed `qd`.
     #[inline]
     pub fn friction(&self, qd: f64) -> f64 {
-        self.viscous * qd + self.coulomb * (qd / self.coulomb_width).tanh()
+        // libm's tanh, not the host's: the same bits from the Linux, Windows and macOS builds.
+        self.viscous * qd + self.coulomb * libm::tanh(qd / self.coulomb_width)
     }
 
     /// d tau_f / d qd: the friction's damping at speed `qd`.
     #[inline]
     pub fn friction_slope(&self, qd: f64) -> f64 {
-        let t = (qd / self.coulomb_width).tanh();
+        let t = libm::tanh(qd / self.coulomb_width);
         self.viscous + self.coulomb / self.coulomb_width * (1.0 - t * t)
     }
 
