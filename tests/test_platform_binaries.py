@@ -1,6 +1,7 @@
 """Binaries for other platforms and older Linux: the library built against glibc 2.17
 (scripts/build-portable) and DLLs added with `export --binary`, each checked by `robofmu validate`
-(ELF, PE and Mach-O read with goblin: format, exported fmi2 functions, newest glibc symbol).
+(ELF, PE and Mach-O read with goblin: format, exported fmi2 functions, newest glibc symbol, the DLLs
+a PE imports).
 
 The Windows side is a stand-in: a DLL built here with MinGW-w64 that exports the FMI 2.0
 Co-Simulation functions (it is not robofmu; Rust's Windows std cannot be fetched here)."""
@@ -24,16 +25,30 @@ fmi2GetStringStatus""".split()
 UNITS = ("Rmrc", "PiDrive", "Manipulator", "DrivenManipulator", "Trajectory")
 
 
-def stand_in_dll(directory, leave_out=()):
-    """A win64 DLL exporting the fmi2 functions (each returns 0), less `leave_out`."""
-    source = directory / "stand_in.c"
-    source.write_text("".join(f"__declspec(dllexport) int {name}(void) {{ return 0; }}\n"
-                              for name in FMI2_FUNCTIONS if name not in leave_out))
-    dll = directory / f"stand_in_{len(leave_out)}.dll"
-    built = subprocess.run(["x86_64-w64-mingw32-gcc", "-shared", "-o", str(dll), str(source)],
+def mingw_dll(dll, source):
+    """`dll` built with MinGW-w64 from the C text `source`, linked against the DLLs beside it."""
+    dll.with_suffix(".c").write_text(source)
+    built = subprocess.run(["x86_64-w64-mingw32-gcc", "-shared", "-o", str(dll), str(dll.with_suffix(".c")),
+                            f"-L{dll.parent}", *(f"-l:{other.name}" for other in dll.parent.glob("helper*.dll"))],
                            capture_output=True, text=True)
     assert built.returncode == 0, built.stderr
     return dll
+
+
+def stand_in_dll(directory, leave_out=()):
+    """A win64 DLL exporting the fmi2 functions (each returns 0), less `leave_out`."""
+    return mingw_dll(directory / f"stand_in_{len(leave_out)}.dll",
+                     "".join(f"__declspec(dllexport) int {name}(void) {{ return 0; }}\n"
+                             for name in FMI2_FUNCTIONS if name not in leave_out))
+
+
+def importing_stand_in_dll(directory):
+    """A stand-in whose fmi2DoStep calls into helper.dll, a DLL that is not Windows' own."""
+    directory.mkdir()
+    mingw_dll(directory / "helper.dll", "__declspec(dllexport) int helper(void) { return 0; }\n")
+    return mingw_dll(directory / "importing.dll", "__declspec(dllimport) int helper(void);\n" + "".join(
+        f"__declspec(dllexport) int {name}(void) {{ return {'helper()' if name == 'fmi2DoStep' else 0}; }}\n"
+        for name in FMI2_FUNCTIONS))
 
 
 @pytest.fixture(scope="module")
@@ -116,9 +131,32 @@ def test_a_binary_that_is_not_a_library_of_its_platform_is_refused(robofmu, ming
         in refused.stderr, refused.stderr
     refused = export(robofmu, tmp_path / "c", "--binary", f"darwin64={stand_in_dll(tmp_path)}")
     assert refused.returncode == 1 and "a PE (Windows) file in binaries/darwin64/" in refused.stderr, refused.stderr
-    for given, message in ((f"beos={elf}", "unknown platform 'beos'; export takes linux64, win64, darwin64"),
+    for given, message in ((f"beos={elf}", "unknown platform 'beos'; export takes linux64, win64, darwin64, aarch64-darwin"),
                            (str(elf), "expected PLATFORM=FILE")):
         refused = export(robofmu, tmp_path / "d", "--binary", given)
         assert refused.returncode == 2 and message in refused.stderr, refused.stderr
     for name in "abcd":
         assert not (tmp_path / name).exists(), "a refused export wrote something"
+
+
+def test_a_dll_importing_a_dll_windows_lacks_needs_it_beside(robofmu, mingw, tmp_path):
+    importing = importing_stand_in_dll(tmp_path / "importing")
+    refused = export(robofmu, tmp_path / "refused", "--binary", f"win64={importing}", "--fmi", "2")
+    assert refused.returncode == 1 and "imports helper.dll, which Windows does not have" in refused.stderr, \
+        refused.stderr
+    assert export(robofmu, tmp_path / "fmus", "--binary", f"win64={stand_in_dll(tmp_path)}", "--fmi", "2") \
+        .returncode == 0
+    exported = tmp_path / "fmus" / "puma560_Rmrc.fmu"
+    library = "binaries/win64/puma560_Rmrc.dll"
+    for extra, problem in (({}, True), ({"binaries/win64/helper.dll": b"the helper"}, False)):
+        fmu = tmp_path / f"with_{len(extra)}.fmu"
+        with zipfile.ZipFile(exported) as source, zipfile.ZipFile(fmu, "w") as out:
+            for item in source.infolist():
+                out.writestr(item, importing.read_bytes() if item.filename == library else source.read(item))
+            for name, content in extra.items():
+                out.writestr(name, content)
+        report = subprocess.run([str(robofmu), "validate", str(fmu)], capture_output=True, text=True)
+        message = f"{library} imports helper.dll, which Windows does not have: binaries/win64/ must carry it"
+        assert (message in report.stdout) == problem and (report.returncode != 0) == problem, report.stdout
+        assert f"{library}: PE x86-64, exports every fmi2 Co-Simulation function, imports helper.dll (not " \
+            "Windows' own)" in report.stdout, report.stdout

@@ -29,7 +29,8 @@ jobs:
         shell: bash
         run: |
           export LIBCLANG_PATH="C:/Program Files/LLVM/bin"
-          cargo build --release --lib
+          # The C runtime linked in: VCRUNTIME140.dll is no system DLL (validate refuses it).
+          RUSTFLAGS="-C target-feature=+crt-static" cargo build --release --lib
       - uses: actions/upload-artifact@v4
         with: {name: win64, path: target/release/robofmu.dll}
 

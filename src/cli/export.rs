@@ -10,13 +10,17 @@ use robofmu::defaults::{PERIOD, StepLimits};
 use robofmu::design::{ExportPlan, ExportRequest, LoopSource, vector};
 use robofmu::fmus::RK4_FRICTION_MARGIN;
 use robofmu::kinematics::TaskSpace;
-use robofmu::package::{FmiVersion, LibraryError, PlatformLibrary, linux_library, platform_library};
-use std::path::{Path, PathBuf};
+use robofmu::package::{
+    FmiVersion, PlatformLibrary, built_libraries, default_platforms_folder, export_platform, linux_library,
+    platform_library,
+};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// Write the units <NAME>_Rmrc, _PiDrive, _Manipulator, _DrivenManipulator (the plant
 /// with its PI drive inside, for drive gains past the co-simulation step limit) and
-/// _Trajectory as FMI 2.0 Co-Simulation FMUs (linux64), and the closed loops they make
+/// _Trajectory as FMI 2.0 Co-Simulation FMUs (linux64, and win64 and darwin64 where
+/// scripts/build-platforms built them: see --platforms), and the closed loops they make
 /// as SSP 1.0 systems: <NAME>_System.ssp (Trajectory, Rmrc, PiDrive, Manipulator) and
 /// <NAME>_DrivenSystem.ssp (Trajectory, Rmrc, DrivenManipulator). The same units as
 /// FMI 3.0 FMUs (x86_64-linux, vectors as arrays) are <NAME>_Rmrc_fmi3.fmu, ... beside
@@ -44,12 +48,20 @@ pub struct ExportArgs {
     #[arg(long, value_name = "NAME")]
     name: Option<String>,
     /// A library built elsewhere for another platform folder of every FMU, e.g.
-    /// win64=robofmu.dll, darwin64=librobofmu.dylib (linux64=FILE replaces --library);
-    /// checked to be an x86-64 library of that platform exporting every function of the
-    /// versions --fmi writes (the 34 fmi2 Co-Simulation functions, the 75 of
-    /// fmi3Functions.h) (repeatable).
+    /// win64=robofmu.dll, darwin64=librobofmu.dylib, aarch64-darwin=librobofmu.dylib (FMI
+    /// 3.0 FMUs only; linux64=FILE replaces --library); it replaces the one --platforms
+    /// has for that platform. Checked to be a library of that platform exporting every
+    /// function of the versions --fmi writes (the 34 fmi2 Co-Simulation functions, the 75
+    /// of fmi3Functions.h) and, on Windows, importing system DLLs only (repeatable).
     #[arg(long, value_name = "PLATFORM=FILE")]
     binary: Vec<String>,
+    /// The libraries for Windows and macOS that scripts/build-platforms built, each checked
+    /// as --binary's, into every FMU: DIR/x86_64-windows/robofmu.dll,
+    /// DIR/x86_64-darwin/librobofmu.dylib, DIR/aarch64-darwin/librobofmu.dylib, those
+    /// there [default: target/platforms for target/release/robofmu, i.e. the folder
+    /// `platforms` beside the program's, when it exists].
+    #[arg(long, value_name = "DIR")]
+    platforms: Option<PathBuf>,
     /// Overwrite FMUs in --out that hold a different export under the same names (another
     /// robot, chain, task or setting); without it export refuses and writes nothing.
     #[arg(long)]
@@ -113,7 +125,7 @@ pub fn run(args: &ExportArgs) -> ExitCode {
         Err(e) => return refuse(e),
     };
     let versions = FmiVersion::parse_selection(&args.fmi).expect("clap checked the FMI version");
-    let libraries = match platform_libraries(args.library.as_deref(), &args.binary, &versions) {
+    let libraries = match platform_libraries(args, &versions) {
         Ok(libraries) => libraries,
         Err((message, code)) => return fail(message, code),
     };
@@ -133,36 +145,57 @@ pub fn run(args: &ExportArgs) -> ExitCode {
     }
 }
 
-/// The libraries every FMU carries: robofmu's linux64 library (`library`, or the one next
-/// to this program) unless `--binary linux64=FILE` replaces it, and each `--binary`, read
-/// and checked.
+/// The libraries every FMU carries: robofmu's linux64 library (--library, or the one next
+/// to this program) unless `--binary linux64=FILE` replaces it, those of --platforms, and
+/// each `--binary` in place of --platforms' for its platform, read and checked. Prints
+/// where each comes from.
 fn platform_libraries(
-    library: Option<&Path>,
-    binaries: &[String],
+    args: &ExportArgs,
     versions: &[FmiVersion],
 ) -> Result<Vec<PlatformLibrary>, (String, u8)> {
-    let mut libraries: Vec<PlatformLibrary> = Vec::new();
-    for given in binaries {
-        let (platform, file) = given.split_once('=').ok_or_else(|| {
+    let mut given = Vec::new();
+    for binary in &args.binary {
+        let (name, file) = binary.split_once('=').ok_or_else(|| {
             (
-                format!("--binary {given}: expected PLATFORM=FILE, e.g. win64=robofmu.dll"),
+                format!("--binary {binary}: expected PLATFORM=FILE, e.g. win64=robofmu.dll"),
                 USAGE_ERROR,
             )
         })?;
-        let library = platform_library(platform, Path::new(file), versions).map_err(|e| match e {
-            LibraryError::UnknownPlatform(message) => (format!("--binary {given}: {message}"), USAGE_ERROR),
-            LibraryError::Unusable(message) => (format!("--binary {given}: {message}"), 1),
-        })?;
-        if libraries.iter().any(|l| l.platform == library.platform) {
+        let platform = export_platform(name).map_err(|e| (format!("--binary {binary}: {e}"), USAGE_ERROR))?;
+        if given.iter().any(|(p, _, _)| *p == platform) {
+            return Err((format!("--binary {binary}: {name} is given twice"), USAGE_ERROR));
+        }
+        given.push((platform, PathBuf::from(file), format!("--binary {binary}")));
+    }
+    let folder = match &args.platforms {
+        Some(folder) if !folder.is_dir() => {
             return Err((
-                format!("--binary {given}: {platform} is given twice"),
-                USAGE_ERROR,
+                format!(
+                    "--platforms {}: no such folder (scripts/build-platforms makes target/platforms)",
+                    folder.display()
+                ),
+                1,
             ));
         }
-        libraries.push(library);
+        Some(folder) => Some(folder.clone()),
+        None => default_platforms_folder().filter(|folder| folder.is_dir()),
+    };
+    let built = folder.as_deref().map(built_libraries).unwrap_or_default();
+    for (platform, file) in built {
+        if !given.iter().any(|(p, _, _)| *p == platform) {
+            let source = format!("--platforms {}", file.display());
+            given.push((platform, file, source));
+        }
     }
-    if !libraries.iter().any(|l| l.platform == "linux64") {
-        libraries.insert(0, linux_library(library).map_err(|e| (e, 1))?);
+    let mut libraries = Vec::new();
+    if !given.iter().any(|(p, _, _)| p.fmi2 == Some("linux64")) {
+        libraries.push(linux_library(args.library.as_deref()).map_err(|e| (e, 1))?);
+    }
+    for (platform, file, source) in given {
+        let library =
+            platform_library(platform, &file, versions).map_err(|e| (format!("{source}: {e}"), 1))?;
+        println!("{} library: {}", platform.name(), file.display());
+        libraries.push(library);
     }
     Ok(libraries)
 }

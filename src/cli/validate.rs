@@ -9,8 +9,9 @@ use std::process::ExitCode;
 /// against its resources), and each platform binary (an ELF, PE or Mach-O of its
 /// folder's platform: linux64, win64, darwin64, ... in FMI 2.0, x86_64-linux,
 /// x86_64-windows, aarch64-darwin, ... in FMI 3.0): its format, the functions it
-/// exports (the 34 fmi2 Co-Simulation ones; all 75 of fmi3Functions.h) and, for Linux,
-/// the newest glibc it needs. Exit code = number of problems.
+/// exports (the 34 fmi2 Co-Simulation ones; all 75 of fmi3Functions.h), for Linux the
+/// newest glibc it needs, for Windows that it imports system DLLs only or carries the others
+/// beside it. Exit code = number of problems.
 #[derive(clap::Args, Debug)]
 pub struct ValidateArgs {
     /// The .fmu file.
@@ -24,12 +25,18 @@ pub fn run(args: &ValidateArgs) -> ExitCode {
         binaries,
     } = validate(&args.fmu);
     for (library, binary) in &binaries {
-        let glibc = match &binary.glibc {
+        let needs = match &binary.glibc {
             Some(version) => format!(
                 ", needs glibc {} or newer ({version})",
                 version.trim_start_matches("GLIBC_")
             ),
             None if binary.format.starts_with("ELF") => ", needs no versioned glibc symbol".into(),
+            None if binary.format.starts_with("PE") && binary.foreign_dlls.is_empty() => {
+                ", imports system DLLs only".into()
+            }
+            None if binary.format.starts_with("PE") => {
+                format!(", imports {} (not Windows' own)", binary.foreign_dlls.join(", "))
+            }
             None => String::new(),
         };
         let functions = match version {
@@ -42,7 +49,7 @@ pub fn run(args: &ValidateArgs) -> ExitCode {
             format!("not every {functions} function")
         };
         println!(
-            "{}: {library}: {}, exports {exports}{glibc}",
+            "{}: {library}: {}, exports {exports}{needs}",
             args.fmu.display(),
             binary.format
         );

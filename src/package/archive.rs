@@ -1,9 +1,9 @@
-//! The .fmu archive: modelDescription.xml, the shared library under
-//! binaries/<platform>/<modelIdentifier>.so (FMI 2.0's `linux64`, FMI 3.0's
+//! The .fmu archive: modelDescription.xml, the shared library of each platform under
+//! binaries/<platform>/<modelIdentifier>.<so|dll|dylib> (FMI 2.0's `linux64`, FMI 3.0's
 //! `x86_64-linux`), and resources/ (the URDF as given, and the export settings).
 
 use super::fmi_version::FmiVersion;
-use super::platform_binary::fmi3_platform;
+use super::platform_binary::Platform;
 use crate::contract::{Description, ExportSettings, SETTINGS_FILE, URDF_FILE, VariableTable};
 use crate::fmus::describe;
 use crate::model::Robot;
@@ -66,15 +66,14 @@ pub fn write_fmu(
         FmiVersion::Fmi3 => xml_fmi3,
     };
     let mut entries: Vec<(String, &[u8])> = vec![("modelDescription.xml".into(), xml.as_bytes())];
+    // FMI 2.0 names no folder for some platforms (aarch64-darwin): its FMUs go without.
     for library in libraries {
-        let folder = match version {
-            FmiVersion::Fmi2 => library.platform,
-            FmiVersion::Fmi3 => fmi3_platform(library.platform).expect("a checked FMI 2.0 platform"),
-        };
-        entries.push((
-            format!("binaries/{folder}/{id}.{}", library.extension),
-            &library.bytes,
-        ));
+        if let Some(folder) = library.platform.folder(version) {
+            entries.push((
+                format!("binaries/{folder}/{id}.{}", library.platform.extension()),
+                &library.bytes,
+            ));
+        }
     }
     entries.push((format!("resources/{URDF_FILE}"), urdf_text.as_bytes()));
     entries.push((format!("resources/{SETTINGS_FILE}"), settings_json.as_bytes()));
@@ -82,10 +81,9 @@ pub fn write_fmu(
     Ok(ExportedFmu { path, guid, table })
 }
 
-/// A library for one platform folder of the FMU (binaries/<platform>/<id>.<extension>).
+/// A library for one platform of the FMU (binaries/<platform>/<id>.<extension>).
 pub struct PlatformLibrary {
-    pub platform: &'static str,
-    pub extension: &'static str,
+    pub platform: Platform,
     pub bytes: Vec<u8>,
 }
 

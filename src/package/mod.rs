@@ -12,16 +12,18 @@ mod system_archive;
 mod validation;
 mod validation_fmi2;
 mod validation_fmi3;
+mod windows_imports;
 mod xsd;
 
 pub use archive::{ExportedFmu, PlatformLibrary, export_fmu, fmu_file_name, write_fmu, write_zip};
 pub use closed_loop::ClosedLoopExport;
 pub use fmi_version::FmiVersion;
 pub use fmu_reader::FmuArchive;
-pub use library_file::{LibraryError, linux_library, platform_library};
+pub use library_file::{
+    built_libraries, default_platforms_folder, export_platform, linux_library, platform_library,
+};
 pub use platform_binary::{
-    FMI2_CS_FUNCTIONS, FMI3_CS_FUNCTIONS, PLATFORMS, Platform, PlatformBinary, fmi3_platform,
-    read_platform_binary,
+    FMI2_CS_FUNCTIONS, FMI3_CS_FUNCTIONS, PLATFORMS, Platform, PlatformBinary, read_platform_binary,
 };
 pub use system_archive::{PackagedUnit, Plant, SystemSource, closed_loop_system, export_system};
 pub use validation::{Validation, validate};

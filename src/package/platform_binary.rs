@@ -1,9 +1,10 @@
 //! What an FMU's platform binary is (ELF, PE or Mach-O, read with goblin): whether it is
 //! a library of its platform folder's system and architecture, which functions of its FMI
-//! version it lacks, and, for ELF, the newest glibc symbol version it needs (the oldest
-//! Linux it loads on).
+//! version it lacks, for ELF the newest glibc symbol version it needs (the oldest Linux it
+//! loads on), and for PE the DLLs it imports that Windows does not have.
 
 use super::fmi_version::FmiVersion;
+use super::windows_imports::is_system_dll;
 use goblin::Object;
 use std::fmt;
 
@@ -69,6 +70,9 @@ pub struct Platform {
 }
 
 impl Platform {
+    /// linux64 (x86_64-linux), the platform robofmu's own build is for.
+    pub const LINUX64: Platform = PLATFORMS[0];
+
     /// The folder's name in an FMU of `version` (None: that version has none).
     pub fn folder(&self, version: FmiVersion) -> Option<&'static str> {
         match version {
@@ -84,6 +88,12 @@ impl Platform {
             System::Windows => "dll",
             System::Darwin => "dylib",
         }
+    }
+
+    /// Its name as users give it: FMI 2.0's folder where there is one (win64), else FMI
+    /// 3.0's (aarch64-darwin).
+    pub fn name(&self) -> &'static str {
+        self.fmi2.unwrap_or(self.fmi3)
     }
 
     /// The platform whose folder in an FMU of `version` is `folder`.
@@ -124,11 +134,6 @@ pub const PLATFORMS: [Platform; 10] = [
     platform(None, "aarch64-darwin", Arch::Aarch64, System::Darwin),
     platform(None, "aarch32-linux", Arch::Aarch32, System::Linux),
 ];
-
-/// The FMI 3.0 folder (`<arch>-<sys>`) of each FMI 2.0 platform: the same library serves both.
-pub fn fmi3_platform(fmi2_platform: &str) -> Option<&'static str> {
-    Platform::of_folder(FmiVersion::Fmi2, fmi2_platform).map(|p| p.fmi3)
-}
 
 /// The functions an FMI 2.0 Co-Simulation binary exports (FMI 2.0.x, sections 2.1 and 4.2).
 pub const FMI2_CS_FUNCTIONS: [&str; 34] = [
@@ -266,6 +271,8 @@ pub struct PlatformBinary {
     pub missing: Vec<String>,
     /// The newest GLIBC_x.y version its symbols need (ELF only; None: no glibc symbols).
     pub glibc: Option<String>,
+    /// The DLLs it imports that are no Windows system DLLs (PE only): each must lie beside it.
+    pub foreign_dlls: Vec<String>,
 }
 
 /// Reads the library `bytes` found in the platform folder binaries/`folder`/ of an FMU of
@@ -286,6 +293,7 @@ pub fn read_platform_binary(
             platform.expected()
         )
     };
+    let mut foreign_dlls = Vec::new();
     let (format, exported, glibc): (&str, Vec<String>, _) = match (&object, platform.system) {
         (Object::Elf(elf), System::Linux) => {
             if elf.header.e_machine != elf_machine {
@@ -310,6 +318,12 @@ pub fn read_platform_binary(
                 .exports
                 .iter()
                 .filter_map(|e| e.name.map(str::to_owned))
+                .collect();
+            foreign_dlls = pe
+                .libraries
+                .iter()
+                .filter(|dll| !is_system_dll(dll))
+                .map(|dll| dll.to_string())
                 .collect();
             ("PE", exported, None)
         }
@@ -350,6 +364,7 @@ pub fn read_platform_binary(
         format: format!("{format} {arch}"),
         missing,
         glibc,
+        foreign_dlls,
     })
 }
 

@@ -136,6 +136,18 @@ fn check_binaries(archive: &FmuArchive, version: FmiVersion, id: &str, validatio
                 if !binary.missing.is_empty() {
                     problems.push(format!("{library} does not export {}", binary.missing.join(", ")));
                 }
+                let absent: Vec<&str> = binary
+                    .foreign_dlls
+                    .iter()
+                    .filter(|dll| !in_folder(archive, folder, dll))
+                    .map(String::as_str)
+                    .collect();
+                if !absent.is_empty() {
+                    problems.push(format!(
+                        "{library} imports {}, which Windows does not have: binaries/{folder}/ must carry it beside the library (or link it in statically)",
+                        absent.join(", ")
+                    ));
+                }
                 validation.binaries.push((library, binary));
             }
             Err(e) => problems.push(format!("{library}: {e}")),
@@ -152,6 +164,15 @@ fn check_binaries(archive: &FmuArchive, version: FmiVersion, id: &str, validatio
             examples.join(", ")
         ));
     }
+}
+
+/// Whether binaries/`folder`/ holds the file `name` (Windows names match in any case).
+fn in_folder(archive: &FmuArchive, folder: &str, name: &str) -> bool {
+    let prefix = format!("binaries/{folder}/");
+    archive.files.keys().any(|file| {
+        file.strip_prefix(&prefix)
+            .is_some_and(|file| file.eq_ignore_ascii_case(name))
+    })
 }
 
 /// For FMUs robofmu exported (those with resources/export.json): the description's

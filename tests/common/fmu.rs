@@ -14,7 +14,7 @@ use robofmu::fmi2::types::{CallbackFunctions, Component, ComponentEnvironment, F
 use robofmu::fmi2::*;
 use robofmu::fmi3;
 use robofmu::kinematics::TaskSpace;
-use robofmu::package::{FmuArchive, PlatformLibrary, export_fmu};
+use robofmu::package::{FmuArchive, Platform, PlatformLibrary, export_fmu};
 use std::ffi::{CStr, CString, c_int};
 use std::path::PathBuf;
 use std::sync::Mutex;
@@ -123,8 +123,7 @@ impl Unpacked {
         // library is a stand-in (`cargo test` does not build the cdylib).
         let settings = ExportSettings::new(unit, &identifier(&robot.name), robot, urdf, task, parameters);
         let library = PlatformLibrary {
-            platform: "linux64",
-            extension: "so",
+            platform: Platform::LINUX64,
             bytes: b"in-process test FMU".to_vec(),
         };
         let fmu = export_fmu(settings, robot, urdf, &[library], &root).unwrap();
