@@ -160,3 +160,30 @@ def test_a_dll_importing_a_dll_windows_lacks_needs_it_beside(robofmu, mingw, tmp
         assert (message in report.stdout) == problem and (report.returncode != 0) == problem, report.stdout
         assert f"{library}: PE x86-64, exports every fmi2 Co-Simulation function, imports helper.dll (not " \
             "Windows' own)" in report.stdout, report.stdout
+
+
+BUILT = REPO_ROOT / "target" / "platforms"
+# (FMI 2.0 folder or None, FMI 3.0 folder, built file, what validate calls it)
+BUILT_LIBRARIES = (("win64", "x86_64-windows", "robofmu.dll", "PE x86-64"),
+                   ("darwin64", "x86_64-darwin", "librobofmu.dylib", "Mach-O x86-64"),
+                   (None, "aarch64-darwin", "librobofmu.dylib", "Mach-O AArch64"))
+
+
+def test_the_libraries_scripts_build_platforms_built_go_into_every_fmu_and_validate(robofmu, tmp_path):
+    built = [entry for entry in BUILT_LIBRARIES if (BUILT / entry[1] / entry[2]).is_file()]
+    if not built:
+        pytest.skip("no library in target/platforms: run scripts/build-platforms (about 40 minutes a platform)")
+    done = export(robofmu, tmp_path)
+    assert done.returncode == 0, done.stderr
+    for fmi2, fmi3, file, format in built:
+        assert f"{fmi2 or fmi3} library: {BUILT / fmi3 / file}" in done.stdout, done.stdout
+    for unit in UNITS:
+        for fmu, folders in ((f"puma560_{unit}.fmu", 0), (f"puma560_{unit}_fmi3.fmu", 1)):
+            report = subprocess.run([str(robofmu), "validate", str(tmp_path / fmu)], capture_output=True, text=True)
+            assert report.returncode == 0, report.stdout
+            for entry in built:
+                folder, extension = entry[folders], entry[2].rsplit(".", 1)[1]
+                if folder is not None:
+                    functions = "fmi3" if folders else "fmi2 Co-Simulation"
+                    assert f"binaries/{folder}/puma560_{unit}.{extension}: {entry[3]}, exports every {functions} " \
+                        "function" in report.stdout, report.stdout

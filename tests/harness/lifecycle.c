@@ -13,24 +13,8 @@
 #include <string.h>
 #include <dirent.h>
 
-typedef void *Component;
-typedef void *FmuState;
-typedef int Status;
-typedef void (*Logger)(void *, const char *, Status, const char *, const char *, ...);
-typedef struct {
-    Logger logger;
-    void *(*allocate)(size_t, size_t);
-    void (*free)(void *);
-    void *step_finished;
-    void *environment;
-} Callbacks;
+#include "fmi2_functions.h"
 
-typedef Component (*Instantiate)(const char *, int, const char *, const char *, const Callbacks *, int, int);
-typedef void (*FreeInstance)(Component);
-typedef Status (*Setup)(Component, int, double, double, int, double);
-typedef Status (*Plain)(Component);
-typedef Status (*DoStep)(Component, double, double, int);
-typedef Status (*GetReal)(Component, const unsigned *, size_t, double *);
 typedef Status (*GetState)(Component, FmuState *);
 typedef Status (*SetState)(Component, FmuState);
 typedef Status (*FreeState)(Component, FmuState *);
