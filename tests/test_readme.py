@@ -16,8 +16,9 @@ import pytest
 from robofmu_scripts import REPO_ROOT
 
 README = REPO_ROOT / "README.md"
-# The one command not run here: it is the suite that runs this file.
-NOT_RUN = {"scripts/test": "the test suite itself, which runs this file"}
+# The commands not run here: the suite that runs this file, and builds of an hour and more.
+NOT_RUN = {"scripts/test": "the test suite itself, which runs this file",
+           "scripts/build-platforms": "about 40 minutes a platform from nothing; tests/test_wine.py runs its DLL"}
 COMMAND = re.compile(r"^(\$ )?([A-Z_]+=|robofmu |target/release/robofmu |cargo |scripts/\S|\.venv/bin/python )")
 # A synopsis: optional parts in brackets or a placeholder in capitals for the user's own file.
 SYNOPSIS = re.compile(r"\[--|\b(FILE|SYSTEM|STUDY|RESULTS|DIR|LINK)\b")
