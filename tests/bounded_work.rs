@@ -123,8 +123,8 @@ fn a_100_link_chain_exports_within_5_s() {
 }
 
 #[test]
-#[ignore = "about 60 s: cargo test --release --test bounded_work -- --ignored"]
 fn a_1000_link_chain_exports_within_2_minutes() {
+    // About 60 s on 2 shared cores, the longest test of the suite.
     export_chain(1000, Duration::from_secs(120));
 }
 
