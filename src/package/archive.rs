@@ -65,37 +65,80 @@ pub fn write_fmu(
         FmiVersion::Fmi2 => xml,
         FmiVersion::Fmi3 => xml_fmi3,
     };
-    let mut entries: Vec<(String, &[u8])> = vec![("modelDescription.xml".into(), xml.as_bytes())];
+    let entries = [
+        ("modelDescription.xml".to_owned(), xml.as_bytes()),
+        (format!("resources/{URDF_FILE}"), urdf_text.as_bytes()),
+        (format!("resources/{SETTINGS_FILE}"), settings_json.as_bytes()),
+    ];
     // FMI 2.0 names no folder for some platforms (aarch64-darwin): its FMUs go without.
-    for library in libraries {
-        if let Some(folder) = library.platform.folder(version) {
-            entries.push((
+    let binaries: Vec<(String, &PlatformLibrary)> = libraries
+        .iter()
+        .filter_map(|library| {
+            let folder = library.platform.folder(version)?;
+            Some((
                 format!("binaries/{folder}/{id}.{}", library.platform.extension()),
-                &library.bytes,
-            ));
-        }
-    }
-    entries.push((format!("resources/{URDF_FILE}"), urdf_text.as_bytes()));
-    entries.push((format!("resources/{SETTINGS_FILE}"), settings_json.as_bytes()));
-    write_zip(&path, &entries)?;
+                library,
+            ))
+        })
+        .collect();
+    write_archive(&path, &entries, &binaries)?;
     Ok(ExportedFmu { path, guid, table })
 }
 
-/// A library for one platform of the FMU (binaries/<platform>/<id>.<extension>).
+/// A library for one platform of the FMU (binaries/<platform>/<id>.<extension>), deflated
+/// once for every FMU of an export: each copies the compressed entry as it is.
 pub struct PlatformLibrary {
     pub platform: Platform,
-    pub bytes: Vec<u8>,
+    /// A zip archive of the library alone.
+    deflated: Vec<u8>,
 }
 
-/// Writes a deflated zip archive of `entries` (name, bytes) to `path`.
+impl PlatformLibrary {
+    pub fn new(platform: Platform, bytes: &[u8]) -> PlatformLibrary {
+        let mut zip = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
+        let written = zip
+            .start_file("library", deflated())
+            .and_then(|()| Ok(zip.write_all(bytes)?))
+            .and_then(|()| zip.finish());
+        let deflated = written.expect("a zip in memory is written").into_inner();
+        PlatformLibrary { platform, deflated }
+    }
+}
+
+fn deflated() -> SimpleFileOptions {
+    SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated)
+}
+
+/// Writes a zip archive of `entries` (name, bytes) to `path`: deflated, but for FMUs (an SSP's
+/// members), which are compressed already and so stored.
 pub fn write_zip(path: &Path, entries: &[(String, &[u8])]) -> Result<(), String> {
+    write_archive(path, entries, &[])
+}
+
+/// [`write_zip`], then `libraries` under their names.
+fn write_archive(
+    path: &Path,
+    entries: &[(String, &[u8])],
+    libraries: &[(String, &PlatformLibrary)],
+) -> Result<(), String> {
     let file = std::fs::File::create(path).map_err(|e| format!("cannot create {}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
-    let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    let stored = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Stored);
     let written: Result<(), zip::result::ZipError> = (|| {
         for (name, bytes) in entries {
-            zip.start_file(name, options)?;
+            zip.start_file(
+                name,
+                if name.ends_with(".fmu") {
+                    stored
+                } else {
+                    deflated()
+                },
+            )?;
             zip.write_all(bytes)?;
+        }
+        for (name, library) in libraries {
+            let mut archive = zip::ZipArchive::new(std::io::Cursor::new(library.deflated.as_slice()))?;
+            zip.raw_copy_file_rename(archive.by_index_raw(0)?, name)?;
         }
         zip.finish()?;
         Ok(())

@@ -40,10 +40,7 @@ fn export_platforms() -> impl Iterator<Item = Platform> {
 
 /// robofmu's own library for linux64.
 pub fn linux_library(library: Option<&Path>) -> Result<PlatformLibrary, String> {
-    Ok(PlatformLibrary {
-        platform: Platform::LINUX64,
-        bytes: read_library(library)?,
-    })
+    Ok(PlatformLibrary::new(Platform::LINUX64, &read_library(library)?))
 }
 
 /// The platform export takes under `name`: FMI 2.0's folder name (linux64, win64,
@@ -85,7 +82,7 @@ pub fn platform_library(
             ));
         }
     }
-    Ok(PlatformLibrary { platform, bytes })
+    Ok(PlatformLibrary::new(platform, &bytes))
 }
 
 /// The file name cargo gives robofmu's library built for `platform`.

@@ -122,10 +122,7 @@ impl Unpacked {
         // These FMUs run in-process through the rlib's C API, so the archived
         // library is a stand-in (`cargo test` does not build the cdylib).
         let settings = ExportSettings::new(unit, &identifier(&robot.name), robot, urdf, task, parameters);
-        let library = PlatformLibrary {
-            platform: Platform::LINUX64,
-            bytes: b"in-process test FMU".to_vec(),
-        };
+        let library = PlatformLibrary::new(Platform::LINUX64, b"in-process test FMU");
         let fmu = export_fmu(settings, robot, urdf, &[library], &root).unwrap();
         let archive = FmuArchive::open(&fmu.path).unwrap();
         for (name, bytes) in &archive.files {
