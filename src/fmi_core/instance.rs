@@ -16,9 +16,11 @@ use std::ops::Range;
 use std::path::Path;
 use std::rc::Rc;
 
-/// Communication points closer than this (relative to max(1, |t|)) are the same:
-/// masters accumulate steps such as 0.009999999999999998.
-const TIME_TOLERANCE: f64 = 1e-9;
+/// How close to `t` a time is the same communication point: 1e-9 relative to max(1, |t|),
+/// for masters accumulate steps such as 0.009999999999999998.
+fn time_tolerance(t: f64) -> f64 {
+    1e-9 * t.abs().max(1.0)
+}
 
 pub struct Instance<I> {
     pub logger: Logger<I>,
@@ -419,7 +421,7 @@ impl<I: Importer> Instance<I> {
                 "communicationStepSize {h} must be a finite number > 0"
             )));
         }
-        let tolerance = TIME_TOLERANCE * t.abs().max(1.0);
+        let tolerance = time_tolerance(t);
         // A NaN anywhere fails these comparisons, and so the check.
         let at_the_fmu_time = t.is_finite() && (t - self.time).abs() <= tolerance;
         if !at_the_fmu_time {
@@ -514,7 +516,7 @@ impl<I: Importer> Instance<I> {
         if !time.is_finite() {
             return Err(error(format!("the FMU state's time is {time}; a time is finite")));
         }
-        let sound_stop = |stop: f64| stop.is_finite() && stop >= time - TIME_TOLERANCE * time.abs().max(1.0);
+        let sound_stop = |stop: f64| stop.is_finite() && stop >= time - time_tolerance(time);
         if let Some(stop) = snapshot.stop_time
             && !sound_stop(stop)
         {

@@ -12,7 +12,7 @@
 //! folders left by a process that died a day ago.
 //! Where no cache folder can be made, an archive is unpacked privately and deleted after use.
 
-use sha2::{Digest, Sha256};
+use crate::contract::sha256_hex;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, SystemTime};
 use tempfile::TempDir;
@@ -134,8 +134,7 @@ fn cache_folder() -> Option<PathBuf> {
 }
 
 fn content_hash(archive: &Path) -> std::io::Result<String> {
-    let digest = Sha256::digest(std::fs::read(archive)?);
-    Ok(digest.iter().map(|b| format!("{b:02x}")).collect())
+    Ok(sha256_hex(&std::fs::read(archive)?))
 }
 
 fn private_folder(parent: &Path, prefix: &str) -> Result<TempDir, String> {
