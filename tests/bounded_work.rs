@@ -98,8 +98,11 @@ fn export_chain(joints: usize, limit: Duration) {
     let urdf = dir.path().join(format!("chain{joints}.urdf"));
     std::fs::write(&urdf, random_chain(joints, joints as u64)).unwrap();
     let out = dir.path().join("fmus");
+    let library = common::library_of_this_build();
     let args = [
         "export",
+        "--library",
+        library.to_str().unwrap(),
         "--robot",
         urdf.to_str().unwrap(),
         "--task",
