@@ -1,11 +1,10 @@
 //! `robofmu inspect`: the model at one state as JSON, or a human summary.
 
 use super::{Numbers, RobotArgs, USAGE_ERROR, fail, parse_vector};
-use nalgebra::{DVector, Dim, Matrix, RawStorage, Vector3};
-use robofmu::dynamics::{aba, coriolis_matrix, crba, gravity, rnea};
-use robofmu::kinematics::{TaskKinematics, TaskSpace, jacobian};
-use robofmu::{Robot, Workspace};
-use serde_json::{Value, json};
+use nalgebra::Vector3;
+use robofmu::Robot;
+use robofmu::design::inspect;
+use robofmu::kinematics::TaskSpace;
 use std::process::ExitCode;
 
 /// Print the robot model at a state as one JSON object (with --q), or a summary
@@ -85,53 +84,12 @@ fn or_zeros<'a>(given: &'a Option<Numbers>, zeros: &'a [f64]) -> &'a [f64] {
 }
 
 fn print_state(robot: &Robot, task: TaskSpace, q: &[f64], qd: &[f64], qdd: &[f64], tau: &[f64]) -> ExitCode {
-    let mut ws = Workspace::new(robot);
-    let m = rows(crba(robot, &mut ws, q));
-    let c = rows(coriolis_matrix(robot, &mut ws, q, qd));
-    let g = column(gravity(robot, &mut ws, q));
-    let tau_rnea = column(rnea(robot, &mut ws, q, qd, qdd));
-    let qdd_aba = column(aba(robot, &mut ws, q, qd, tau));
-    let j = rows(jacobian(robot, &mut ws, q));
-    let tip_pose = rows(&ws.tip_placement.to_homogeneous());
-    let mut task_kinematics = TaskKinematics::new(task, robot);
-    let (j_task, drift) = match task_kinematics.compute(robot, &mut ws, q, qd) {
-        Ok(()) => (rows(&task_kinematics.jacobian), column(&task_kinematics.drift)),
-        Err(singular) => {
-            eprintln!("robofmu: warning: {singular}");
-            (Value::Null, Value::Null)
-        }
-    };
-    let out = json!({
-        "robot": robot.name,
-        "joints": robot.joints.iter().map(|j| &j.name).collect::<Vec<_>>(),
-        "locked_joints": robot.locked_joints,
-        "dof": robot.dof(),
-        "task": task.to_string(),
-        "armature": robot.joints.iter().map(|j| j.drive.armature).collect::<Vec<_>>(),
-        "friction": robot.joints.iter().zip(qd).map(|(j, &v)| j.drive.friction(v)).collect::<Vec<_>>(),
-        "M": m,
-        "C": c,
-        "g": g,
-        "rnea": tau_rnea,
-        "aba": qdd_aba,
-        "tip_pose": tip_pose,
-        "J": j,
-        "x": column(&task_kinematics.x),
-        "J_task": j_task,
-        "Jdot_qd": drift,
-    });
-    println!("{out}");
+    let inspection = inspect(robot, task, q, qd, qdd, tau);
+    if let Some(singular) = &inspection.singular {
+        eprintln!("robofmu: warning: {singular}");
+    }
+    println!("{}", inspection.json);
     ExitCode::SUCCESS
-}
-
-fn rows<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(m: &Matrix<f64, R, C, S>) -> Value {
-    (0..m.nrows())
-        .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect::<Vec<_>>())
-        .collect()
-}
-
-fn column(v: &DVector<f64>) -> Value {
-    v.iter().copied().collect()
 }
 
 fn summary(robot: &Robot, drives: &str) -> String {

@@ -267,11 +267,7 @@ fn batch_run(
 }
 
 fn scheme(master: &str) -> Scheme {
-    if master == "jacobi" {
-        Scheme::Jacobi
-    } else {
-        Scheme::GaussSeidel
-    }
+    master.parse().expect("clap checked the master's name")
 }
 
 /// Writes the replay of `report`'s run.

@@ -10,6 +10,7 @@ mod certificate;
 mod certificate_table;
 mod export_plan;
 mod input;
+mod inspection;
 mod json;
 mod paper;
 mod paper_table;
@@ -25,6 +26,7 @@ pub use export_plan::{
     ExportPlan, ExportRequest, LoopSource, default_name, default_stop_time, read_design, read_design_for,
 };
 pub use input::{DesignInput, InputError};
+pub use inspection::{Inspection, inspect};
 pub use json::{bounds_json, merge};
 pub use paper::{
     DriveLimits, REDUNDANT_CAVEAT, paper_certificate, paper_design_file, tune_paper, tuned_json,

@@ -122,9 +122,7 @@ impl BatchRun {
         };
         let scheme = match object.get("master").and_then(Value::as_str) {
             None => None,
-            Some("gauss-seidel") => Some(Scheme::GaussSeidel),
-            Some("jacobi") => Some(Scheme::Jacobi),
-            Some(other) => return Err(format!("{at}: master '{other}': expected gauss-seidel or jacobi")),
+            Some(name) => Some(name.parse::<Scheme>().map_err(|e| format!("{at}: {e}"))?),
         };
         let params = match object.get("params") {
             None | Some(Value::Null) => None,

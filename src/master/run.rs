@@ -25,6 +25,18 @@ pub enum Scheme {
     Jacobi,
 }
 
+/// The scheme by the name `--master` and a batch line's "master" give.
+impl std::str::FromStr for Scheme {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Scheme, String> {
+        match s {
+            "gauss-seidel" => Ok(Scheme::GaussSeidel),
+            "jacobi" => Ok(Scheme::Jacobi),
+            other => Err(format!("master '{other}': expected gauss-seidel or jacobi")),
+        }
+    }
+}
+
 /// Every this many steps, each FMU call of the step is timed: the time inside the FMUs
 /// per step comes from those steps, less what reading the clock costs, and the
 /// master's own time is what the other steps take beyond it.

@@ -12,7 +12,24 @@ use crate::contract::UnitKind;
 use crate::contract::{DesignTarget, Guarantee};
 use crate::fmus::describe;
 use crate::kinematics::TaskSpace;
-use std::path::Path;
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+/// A file an export wrote: an FMU with its GUID (FMI 3.0's instantiation token), or a system.
+pub struct Written {
+    pub path: PathBuf,
+    pub guid: Option<String>,
+}
+
+/// The line export prints for the file: its path, and an FMU's GUID after two spaces.
+impl fmt::Display for Written {
+    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        match &self.guid {
+            Some(guid) => write!(f, "{}  {guid}", self.path.display()),
+            None => write!(f, "{}", self.path.display()),
+        }
+    }
+}
 
 /// One closed loop to write: every unit's FMU and the two systems.
 pub struct ClosedLoopExport<'a> {
@@ -33,7 +50,7 @@ pub struct ClosedLoopExport<'a> {
 impl ClosedLoopExport<'_> {
     /// Writes the FMUs and systems into `out`; returns a line per file written. Unless
     /// `force`, nothing is written when an FMU there holds another export.
-    pub fn write(&self, libraries: &[PlatformLibrary], out: &Path) -> Result<Vec<String>, String> {
+    pub fn write(&self, libraries: &[PlatformLibrary], out: &Path) -> Result<Vec<Written>, String> {
         let described = UnitKind::ALL
             .into_iter()
             .map(|unit| {
@@ -68,7 +85,10 @@ impl ClosedLoopExport<'_> {
                     libraries,
                     out,
                 )?;
-                written.push(format!("{}  {}", fmu.path.display(), fmu.guid));
+                written.push(Written {
+                    path: fmu.path.clone(),
+                    guid: Some(fmu.guid),
+                });
                 units[k].push(PackagedUnit {
                     unit,
                     path: fmu.path,
@@ -87,7 +107,10 @@ impl ClosedLoopExport<'_> {
                 stop_time: self.stop,
             };
             for plant in Plant::ALL {
-                written.push(export_system(&system, plant, out)?.display().to_string());
+                written.push(Written {
+                    path: export_system(&system, plant, out)?,
+                    guid: None,
+                });
             }
         }
         Ok(written)

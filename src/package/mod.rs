@@ -15,7 +15,7 @@ mod validation_fmi3;
 mod xsd;
 
 pub use archive::{ExportedFmu, PlatformLibrary, export_fmu, fmu_file_name, write_fmu, write_zip};
-pub use closed_loop::ClosedLoopExport;
+pub use closed_loop::{ClosedLoopExport, Written};
 pub use fmi_version::FmiVersion;
 pub use fmu_reader::FmuArchive;
 pub use library_file::{LibraryError, linux_library, platform_library};
