@@ -22,7 +22,7 @@ Q = [0.1, -0.6, 0.7, 0.2, -0.4, 0.3]
 pytestmark = pytest.mark.skipif(
     len(WHEELS) != 1,
     reason="no single wheel in target/wheels: build it with scripts/build-wheel (about 20 minutes from "
-    "nothing on 2 cores, 4 after a change of the library), then this file installs and checks it")
+    "nothing on 2 cores, 2 to 3 after a change of the library), then this file installs and checks it")
 
 
 def run(args, **options):
