@@ -16,7 +16,7 @@ mod windows_imports;
 mod xsd;
 
 pub use archive::{ExportedFmu, PlatformLibrary, export_fmu, fmu_file_name, write_fmu, write_zip};
-pub use closed_loop::ClosedLoopExport;
+pub use closed_loop::{ClosedLoopExport, Written};
 pub use fmi_version::FmiVersion;
 pub use fmu_reader::FmuArchive;
 pub use library_file::{
