@@ -115,7 +115,8 @@ def main(argv=None):
     parser.add_argument("--json-out", type=Path, help="also write the rows to this JSON file")
     args = parser.parse_args(argv)
     rows = []
-    for case in CASES:
+    # The table of section 9.1 is of the rigid cases, as the paper's procedure has them.
+    for case in (c for c in CASES if "--drives" not in CASES[c]["extra"] or "none" in CASES[c]["extra"]):
         for c in TARGETS:
             certified = certified_gamma(case, c)
             observed = smallest_observed_gamma(case, c, guess=certified / 3)

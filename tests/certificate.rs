@@ -21,7 +21,7 @@ use robofmu::tuning::certificate::comparison::{
 };
 use robofmu::tuning::certificate::{
     Bound, CertificateBounds, CertificateError, CertificateFigureEvaluator, CertificateGains,
-    CertificateProblem, ETA, GainPattern, IdealMotion, NullSpace, certificate_bounds, certify,
+    CertificateProblem, ETA, GainPattern, IdealMotion, NullSpace, TORQUE_MARGIN, certificate_bounds, certify,
     gamma_for_target, threshold_gamma,
 };
 use tuning_cases::{Case, case};
@@ -497,20 +497,106 @@ fn puma_position_task_is_certified_with_its_wrist_boxed_and_other_redundant_task
     assert!(error.to_string().contains("[4, 5, 6]"), "{error}");
 }
 
-#[test]
-fn friction_is_reported_outside_the_certificate() {
+/// The PUMA 560 with its drive file: armature, viscous and Coulomb friction, and the URDF's
+/// torque limits.
+fn puma_with_drives() -> Case {
     let mut case = puma();
-    let gains = pattern(10.0, 6).with_gamma(1000.0);
-    let rigid = certify(&case.certificate_bounds(5.0), &gains, 0.01).unwrap();
-    assert_eq!(rigid.friction_outside, None);
     let drives = std::fs::read_to_string(format!(
         "{}/robots/puma560.drives.toml",
         env!("CARGO_MANIFEST_DIR")
     ));
     case.robot.apply_drive_file(&drives.unwrap()).unwrap();
-    let driven = certify(&case.certificate_bounds(5.0), &gains, 0.01).unwrap();
-    let friction = driven.friction_outside.unwrap();
-    assert!(friction.viscous > 0.0 && friction.coulomb > 0.0);
+    case
+}
+
+#[test]
+fn friction_bounds_are_the_exact_extremes_at_each_configuration() {
+    let case = puma_with_drives();
+    let n = case.robot.dof();
+    let drives: Vec<_> = case.robot.joints.iter().map(|j| j.drive).collect();
+    assert!(drives.iter().all(|d| d.viscous > 0.0 && d.coulomb > 0.0));
+    let mut evaluator = CertificateFigureEvaluator::new(case.space, &case.robot, 5.0, &[3, 4, 5]);
+    let mut ws = Workspace::new(&case.robot);
+    for (t, q) in case.region_points(5, 3) {
+        let figures = evaluator
+            .evaluate(&case.robot, &mut ws, &case.trajectory, t, &q)
+            .unwrap();
+        let mass =
+            DMatrix::from_row_slice(n, n, robofmu::dynamics::crba(&case.robot, &mut ws, &q).as_slice());
+        let inverse = mass.try_inverse().unwrap();
+        let viscous = &inverse * DMatrix::from_diagonal(&DVector::from_fn(n, |i, _| drives[i].viscous));
+        let largest = viscous.singular_values().max();
+        let k_mb = figures[Bound::ViscousAcceleration];
+        assert!(
+            (k_mb - largest).abs() <= 1e-12 * largest,
+            "kMB {k_mb} vs {largest}"
+        );
+        // Every vertex of the cube |s_i| <= 1, where the convex |M^-1 diag(coulomb) s| peaks.
+        let coulomb = &inverse * DMatrix::from_diagonal(&DVector::from_fn(n, |i, _| drives[i].coulomb));
+        let vertices = (0..1u32 << n).map(|signs| {
+            let s = DVector::from_fn(n, |i, _| if signs >> i & 1 == 1 { -1.0 } else { 1.0 });
+            (&coulomb * s).norm()
+        });
+        let largest = vertices.fold(0.0, f64::max);
+        let fc = figures[Bound::CoulombAcceleration];
+        assert!((fc - largest).abs() <= 1e-12 * largest, "FC {fc} vs {largest}");
+        // TQ_i: the ideal motion's torque with gravity at the point's own task error.
+        let mut motion = IdealMotion::new(case.space, &case.robot, 5.0);
+        motion.at(&case.robot, &mut ws, &case.trajectory, t, &q).unwrap();
+        let torque = motion.torque_at_task_error(&case.robot, &mut ws) + &motion.gravity;
+        for (i, tau) in torque.iter().enumerate() {
+            assert_eq!(figures.joint_torque[i], tau.abs());
+        }
+    }
+}
+
+#[test]
+fn frictionless_joints_leave_the_friction_bounds_zero() {
+    let bounds = cicese().certificate_bounds(5.0);
+    assert_eq!(bounds.value(Bound::ViscousAcceleration), 0.0);
+    assert_eq!(bounds.value(Bound::CoulombAcceleration), 0.0);
+    assert!(bounds.friction.is_zero());
+}
+
+#[test]
+fn torque_limits_are_checked_against_the_certified_torques() {
+    let case = puma_with_drives();
+    let bounds = case.certificate_bounds(5.0);
+    assert!(bounds.value(Bound::CoulombAcceleration) > 0.0 && bounds.value(Bound::ViscousAcceleration) > 0.0);
+    // The URDF's placeholder limits (25 N m at the wrist) are below what the drive's torque
+    // error may reach with the Coulomb friction as a disturbance.
+    let gains = pattern(10.0, 6).with_gamma(3000.0);
+    let Err(CertificateError::TorqueLimit(torque)) = certify(&bounds, &gains, 0.01) else {
+        panic!("the PUMA 560's wrist limit is within the certified torque");
+    };
+    assert!(
+        torque.bound >= torque.limit && torque.ideal < torque.limit,
+        "{torque:?}"
+    );
+    let message = CertificateError::TorqueLimit(torque.clone()).to_string();
+    assert!(
+        message.contains(&torque.joint) && message.contains("(R9)"),
+        "{message}"
+    );
+    // Without limits the same gains are certified, and the bounds are (R9)'s.
+    let mut unlimited = bounds.clone();
+    unlimited
+        .joints
+        .iter_mut()
+        .for_each(|j| j.drive.torque_limit = f64::INFINITY);
+    let certificate = certify(&unlimited, &gains, 0.01).unwrap();
+    let d_min = certificate.drive.d_min;
+    for (torque, ideal) in certificate.joint_torque.iter().zip(&bounds.joint_torque) {
+        let expected = (1.0 + TORQUE_MARGIN) * ideal.value
+            + (gains.kp[0] + gains.gamma[0]).sqrt() * d_min.sqrt() * certificate.invariant_box[2];
+        assert!((torque.bound - expected).abs() <= 1e-12 * expected);
+    }
+    let limited = certificate
+        .joint_torque
+        .iter()
+        .find(|t| t.joint == torque.joint)
+        .unwrap();
+    assert_eq!(limited.bound, torque.bound);
 }
 
 #[test]

@@ -12,7 +12,11 @@ accuracy of those differences, and robofmu's A, b, y0 against the doc's formula.
 (b) The continuous loop (solve_ivp Radau, tight tolerances) from the certificate's extreme start,
 |x~(t0)| = z0 towards the circle's centre, v~(t0) = 0, xit(t0) = 0, at the threshold gamma and a few
 larger ones: max |x~| <= sigma_x, max |x~| after T <= c_x, |v~| <= sigma_v, |xit| <= sigma_xit,
-the last period's |(x~, xit, v~)| <= c_zt, and the PUMA 560's wrist drift <= its bound.
+the last period's |(x~, xit, v~)| <= c_zt, each joint's |tau| <= its bound (R9), and the PUMA 560's
+wrist drift <= its bound.
+
+The case cicese_friction has drive trains: armature, viscous friction (inside p, kMB in (B5)) and
+Coulomb friction (FC, a bounded disturbance in (D3)), and torque limits.
 """
 
 from collections import defaultdict
@@ -22,13 +26,14 @@ import pinocchio as pin
 import pytest
 
 from robofmu_scripts.certificate_reference import (
-    ALPHA, CASES, FD_T, K, PERIOD, TUBE, Z0, Loop, Model, Region, bound_values, comparison_system, free_joints,
-    trajectory_spec,
+    ALPHA, CASES, FD_T, K, PERIOD, TUBE, Z0, Loop, Model, Region, bound_values, comparison_system, drive_trains,
+    free_joints, trajectory_spec,
 )
 
 # States checked per case, and the gammas (above each threshold) of the simulated loops.
-STATES = {"cicese": 2000, "puma": 1500, "ur5": 1500}
-GAMMAS = {"cicese": (400.0, 3000.0, 30000.0), "puma": (500.0, 3000.0, 30000.0), "ur5": (800.0, 3000.0, 30000.0)}
+STATES = {"cicese": 2000, "puma": 1500, "ur5": 1500, "cicese_friction": 2000}
+GAMMAS = {"cicese": (400.0, 3000.0, 30000.0), "puma": (500.0, 3000.0, 30000.0), "ur5": (800.0, 3000.0, 30000.0),
+          "cicese_friction": (800.0, 3000.0, 30000.0)}
 
 
 @pytest.fixture(scope="module")
@@ -70,7 +75,10 @@ def test_inequalities_hold_at_random_states_of_the_region(certified, case):
     result = certified(case)
     F = bound_values(result)
     free = free_joints(result)
-    model = Model(case, free)
+    model = Model(case, free, drive_trains(result))
+    viscous = model.rob.viscous
+    TQ = np.array([joint["TQ"]["value"] for joint in result["joints"]])
+    TORQUE_MARGIN = result["threshold"]["certificate"]["torque_margin"]
     free_radius = result["null_space"].get("radius", 0.0)
     region = Region(model, CASES[case]["q0"], free_radius)
     rng = np.random.default_rng(7)
@@ -116,7 +124,8 @@ def test_inequalities_hold_at_random_states_of_the_region(certified, case):
         gq = loc["g"]
         Ki = alpha * Dv
         tau = Dv * vt + Ki * (xit + gq / Ki)
-        qdd = pin.aba(model.md, model.dd, model.qp(q), qd, tau).copy()
+        qdd = model.rob.forward_dynamics(q, qd, tau)
+        coulomb = model.coulomb(qd)
         Mq = model.rob.mass_matrix(q)
         Minv = np.linalg.inv(Mq)
         Gq = model.G(q)
@@ -134,13 +143,14 @@ def test_inequalities_hold_at_random_states_of_the_region(certified, case):
         identity("E1", xe_dot, -model.K @ xe + J @ vt)
         a = vd_dot + alpha * (vt - delta)
         cq = model.cvel(q, qd)
-        identity("E3", Mq @ phi_dot + Dv * phi, Mq @ a + cq)
+        identity("E3", Mq @ phi_dot + Dv * phi, Mq @ a + cq + viscous * qd + coulomb)
         dJp_v = sum(vt[j] * loc["dJp"][j] for j in range(n))
         identity("E4", vd_dot, a0 - dJp_v @ y + Jp @ model.K @ J @ vt)
         rM = -dJp_v @ y + Jp @ model.K @ J @ vt + alpha * (vt - delta)
-        rC = cq - model.cvel(q, vd)
-        identity("E5", Mq @ a + cq, p + Mq @ rM + rC)
-        identity("E6", e_dot, -Dv * (Minv @ e) + Dv * rM + Dv * (Minv @ rC) - p_dot)
+        # The viscous friction B qd = B vd - B v~: B vd is inside p, -B v~ joins r_C.
+        rC = cq - model.cvel(q, vd) - viscous * vt
+        identity("E5", Mq @ a + cq + viscous * qd, p + Mq @ rM + rC)
+        identity("E6", e_dot, -Dv * (Minv @ e) + Dv * rM + Dv * (Minv @ (rC + coulomb)) - p_dot)
         if k % 5 == 0:
             slope = np.column_stack([(model.ptilde(t, q + h) - model.ptilde(t, q - h)) / (2 * FD_T)
                                      for h in FD_T * np.eye(n)])
@@ -156,7 +166,11 @@ def test_inequalities_hold_at_random_states_of_the_region(certified, case):
         check("B2'", np.linalg.norm(Gq @ vt), F["kG"] * nv)
         check("B3", np.linalg.norm(dJp_v @ y), (F["DJ0"] + F["kdJp1"] * K * X) * nv)
         check("B4", np.linalg.norm(Jp @ model.K @ J @ vt), F["kJKJ"] * nv)
-        check("B5", np.linalg.norm(Minv @ rC), (2 * F["GamV0"] + 2 * F["kGam"] * F["kJpK"] * X + F["kGam"] * nv) * nv)
+        check("B5", np.linalg.norm(Minv @ rC),
+              (2 * F["GamV0"] + 2 * F["kGam"] * F["kJpK"] * X + F["kGam"] * nv + F["kMB"]) * nv)
+        check("FC |M^-1 F|", np.linalg.norm(Minv @ coulomb), F["FC"])
+        for i in range(n):
+            check(f"R9 |p + g|_{i + 1}", abs(p[i] + gq[i]), (1 + TORQUE_MARGIN) * TQ[i])
         check("B6", np.linalg.norm(p_dot), F["P1"] + F["PD"] * nv)
         check("B7", np.linalg.norm(e) ** 2 / F["lambda_max_M"], e @ Minv @ e)
         check("B8", np.linalg.norm(J, 2), F["kJ"])
@@ -191,7 +205,7 @@ def test_inequalities_hold_at_random_states_of_the_region(certified, case):
 def test_simulated_loop_stays_within_the_certificate(certified, case):
     result = certified(case)
     assert result["threshold"]["gamma"] < min(GAMMAS[case])
-    model = Model(case, free_joints(result))
+    model = Model(case, free_joints(result), drive_trains(result))
     region = Region(model, CASES[case]["q0"], 0.0)
     entries = [result["threshold"]["certificate"]]
     entries += [r["certificate"] for r in result["at_gains"]]
@@ -201,7 +215,8 @@ def test_simulated_loop_stays_within_the_certificate(certified, case):
         d = CASES[case]["kp"] + np.array(c["gamma"])
         loop = Loop(model, d, ALPHA)
         t, rows = loop.run(loop.start(region), t_end)
-        X, Zt, V, drift = rows.T
+        X, Zt, V, drift = rows[:, :4].T
+        torque = rows[:, 4:]
         label = f"{case} gamma = {c['gamma'][0]:.6g}"
         assert X.max() <= c["sigma_x"], label
         assert c["T"] < t_end - PERIOD, label
@@ -211,5 +226,8 @@ def test_simulated_loop_stays_within_the_certificate(certified, case):
         assert np.sqrt(X**2 + Zt**2 + V**2)[last].max() <= c["c_zt"], label
         if c["free_joint_drift"] is not None:
             assert drift.max() <= c["free_joint_drift"], label
+        for i, joint in enumerate(c["joint_torque"]):
+            assert torque[:, i].max() <= joint["bound"], f"{label}: |tau| of {joint['joint']}"
+            assert joint["limit"] is None or joint["bound"] < joint["limit"], label
         print(f"{label}: ultimate |x~| {X[last].max():.3e} <= c_x {c['c_x']:.3e}; max |v~| {V.max():.3e} <= "
               f"{c['sigma_v']:.3e}; max |xit| {Zt.max():.3e} <= {c['sigma_xit']:.3e}")

@@ -1,9 +1,10 @@
 """Independent oracle: the loop of docs/certificate.md with Pinocchio's dynamics (through
-robofmu_scripts.reference's RobotReference); it does not call robofmu's math. The shipped robots'
-certificate cases, every quantity of the doc's sections 1 and 4 at (t, q), the region of a tube
-by inverse kinematics, the comparison system (C) as the doc writes it, and the continuous closed
-loop from the certificate's extreme start (solve_ivp Radau with the fast loop's Jacobian). Used by
-tests/test_certificate.py and scripts/certificate_table.py.
+robofmu_scripts.reference's RobotReference, with the drive trains' armature and friction); it
+does not call robofmu's math. The shipped robots' certificate cases, every quantity of the doc's
+sections 1 and 4 at (t, q), the region of a tube by inverse kinematics, the comparison system (C)
+as the doc writes it, and the continuous closed loop from the certificate's extreme start
+(solve_ivp Radau with the fast loop's Jacobian). Used by tests/test_certificate.py and
+scripts/certificate_table.py.
 """
 
 import numpy as np
@@ -11,6 +12,9 @@ import pinocchio as pin
 from scipy.integrate import solve_ivp
 
 from robofmu_scripts import ROBOTS_DIR, reference
+
+# Made-up drive trains of the CICESE arm (armature, viscous and Coulomb friction, torque limits).
+FRICTION_DRIVES = ROBOTS_DIR.parent / "tests" / "data" / "cicese_2dof_friction.drives.toml"
 
 # The cases of docs/certificate.md section 9: a circle of 5 cm radius and 4 s period, K = 5 I,
 # alpha = 2, z0 = 1 cm in a 2 cm tube. `extra` are the flags robofmu needs for the case.
@@ -23,6 +27,9 @@ CASES = {
                  x0=[0.635, -0.15, 0.112], axes=(1, 3), kp=10.0, extra=("--drives", "none")),
     "ur5": dict(name="UR5 (pose)", robot="ur5", task="pose", q0=[0.0, -1.2, 1.6, -1.8, -np.pi / 2, 0.3],
                 x0=[0.5446, 0.1092, 0.2353, 2.9783, -0.0502, -1.8667], axes=(1, 2), kp=10.0, extra=()),
+    "cicese_friction": dict(name="CICESE (planar-xz) with drive trains", robot="cicese_2dof", task="planar-xz",
+                            q0=[0.3, 1.6], x0=[-0.56, -0.28], axes=(1, 2), kp=8.8,
+                            extra=("--drives", str(FRICTION_DRIVES))),
 }
 FD_J = 1e-6  # central differences of J (rad)
 FD_T = 1e-5  # central differences along (1, qd) (s)
@@ -38,11 +45,12 @@ def trajectory_spec(case):
 class Model:
     """The loop's quantities at (t, q), from Pinocchio (docs/certificate.md, sections 1 and 4)."""
 
-    def __init__(self, case, free_joints):
+    def __init__(self, case, free_joints, drives=None):
+        """`drives`: the drive trains robofmu certified, `drive_trains(result)` (None: rigid joints, as the
+        PUMA 560 with --drives none, the UR5 whose drive file publishes no armature or friction, and the
+        CICESE arm without a drive file have them)."""
         spec = CASES[case]
-        # Rigid joints, as robofmu has them for these cases: the PUMA 560 runs with --drives none,
-        # the UR5's drive file publishes no armature, the CICESE arm has no drive file.
-        self.rob = reference.RobotReference(ROBOTS_DIR / f"{spec['robot']}.urdf", spec["task"])
+        self.rob = reference.RobotReference(ROBOTS_DIR / f"{spec['robot']}.urdf", spec["task"], drives=drives)
         self.trajectory = reference.Trajectory(shape="circle", x0=np.array(spec["x0"], float), radius=0.05,
                                                period=PERIOD, circle_axes=spec["axes"])
         self.n, self.m = self.rob.dof, self.rob.task_dimension
@@ -84,14 +92,20 @@ class Model:
             dJp.append(-Jp @ dk @ Jp + null @ dk.T @ inv_gram)
         return dict(q=q, x=x, J=J, Jp=Jp, dJp=dJp, g=self.g(q))
 
+    def coulomb(self, qd):
+        """The drive trains' Coulomb friction at qd (the certificate's bounded disturbance F)."""
+        return self.rob.coulomb * np.tanh(qd / self.rob.coulomb_width)
+
     def p_of(self, t, loc, xe):
-        """p = rnea(q, vd, a0) - g, vd = J^+ y, a0 = dJ^+[vd] y + J^+ (xd'' - K^2 x~), y = xd' + K x~."""
+        """p = rnea(q, vd, a0) - g + B vd, vd = J^+ y, a0 = dJ^+[vd] y + J^+ (xd'' - K^2 x~), y = xd' + K x~,
+        B the viscous friction."""
         _, x1, x2 = self.trajectory(t)
         y = x1 + self.K @ xe
         vd = loc["Jp"] @ y
         dJp_vd = sum(vd[k] * loc["dJp"][k] for k in range(self.n))
         a0 = dJp_vd @ y + loc["Jp"] @ (x2 - self.K @ self.K @ xe)
-        return pin.rnea(self.md, self.dd, self.qp(loc["q"]), vd, a0) - loc["g"], vd, a0
+        p = pin.rnea(self.md, self.dd, self.qp(loc["q"]), vd, a0) - loc["g"] + self.rob.viscous * vd
+        return p, vd, a0
 
     def task_error(self, t, x):
         return self.rob.task_error(self.trajectory(t)[0], x)
@@ -163,14 +177,15 @@ def comparison_system(F, alpha, d, d_max, Xbar, Vbar, x0):
         JP0, JPX = F["JP0"], F["JPL"] + F["JPQ"] * Xbar
     v0, vX = F["P0"] / d, PX / d
     cM = F["DJ0"] + F["kdJp1"] * K * Xbar + F["kJKJ"] + alpha + F["kG"] / d
-    cC = 2 * F["GamV0"] + 2 * F["kGam"] * F["kJpK"] * Xbar + F["kGam"] * Vbar
+    cC = 2 * F["GamV0"] + 2 * F["kGam"] * F["kJpK"] * Xbar + F["kGam"] * Vbar + F["kMB"]
     cE = sD * (cM + cC) + F["PD"] / d
     A = np.array([
         [-K + JPX / d, alpha * F["kJ"], F["kJ"]],
         [vX + (F["GL"] + F["kG"] * vX) / (alpha * d), -alpha + F["kG"] / d, 1 + F["kG"] / (alpha * d)],
         [cE * vX + sD * F["GL"] / d, cE * alpha, -d / F["lambda_max_M"] + cE],
     ])
-    b = np.array([JP0 / d, v0 + (F["G0"] + F["kG"] * v0) / (alpha * d), cE * v0 + (sD * F["G0"] + F["P1"]) / d])
+    b = np.array([JP0 / d, v0 + (F["G0"] + F["kG"] * v0) / (alpha * d),
+                  cE * v0 + (sD * F["G0"] + F["P1"]) / d + sD * F["FC"]])
     y0 = np.array([x0, 0.0, (F["P0"] + PX * x0) / d])
     return A, b, y0, v0, np.array([vX, alpha, 1.0])
 
@@ -192,7 +207,7 @@ class Loop:
     def rhs(self, t, y):
         q, qd, xi, _, vd, _, _ = self.signals(t, y)
         tau = self.d * (vd - qd) + self.ki * xi
-        qdd = pin.aba(self.model.md, self.model.dd, self.model.qp(q), qd, tau)
+        qdd = self.model.rob.forward_dynamics(q, qd, tau)
         return np.concatenate([qd, qdd, vd - qd])
 
     def jac(self, t, y):
@@ -203,7 +218,7 @@ class Loop:
         jac = np.zeros((3 * n, 3 * n))
         jac[:n, n:2 * n] = np.eye(n)
         jac[n:2 * n, :n] = (Minv * self.d) @ dvd_dq
-        jac[n:2 * n, n:2 * n] = -Minv * self.d
+        jac[n:2 * n, n:2 * n] = -Minv * (self.d + self.model.rob.friction_slope(y[n:2 * n]))
         jac[n:2 * n, 2 * n:] = Minv * self.ki
         jac[2 * n:, :n] = dvd_dq
         jac[2 * n:, n:2 * n] = -np.eye(n)
@@ -219,7 +234,8 @@ class Loop:
         return np.concatenate([q0, vd0, mo.g(q0) / self.ki])
 
     def run(self, y0, t_end, dt=2e-3):
-        """Times and, per time, |x~|, |xit|, |v~| and the free joints' drift |q_W - q_W(0)|."""
+        """Times and, per time, |x~|, |xit|, |v~|, the free joints' drift |q_W - q_W(0)| and then each
+        joint's |tau|."""
         ts = np.arange(0.0, t_end + 1e-12, dt)
         sol = solve_ivp(self.rhs, (0.0, t_end), y0, method="Radau", t_eval=ts, rtol=1e-9, atol=1e-11, jac=self.jac)
         assert sol.success, sol.message
@@ -227,14 +243,21 @@ class Loop:
         rows = []
         for t, y in zip(sol.t, sol.y.T):
             q, qd, xi, xe, vd, _, _ = self.signals(t, y)
+            torque = np.abs(self.d * (vd - qd) + self.ki * xi)
             rows.append([np.linalg.norm(xe), np.linalg.norm(xi - mo.g(q) / self.ki), np.linalg.norm(vd - qd),
-                         np.linalg.norm(q[mo.free_joints] - y0[:n][mo.free_joints]) if mo.free_joints else 0.0])
+                         np.linalg.norm(q[mo.free_joints] - y0[:n][mo.free_joints]) if mo.free_joints else 0.0,
+                         *torque])
         return sol.t, np.array(rows)
 
 
 def bound_values(result):
     """{symbol: value} of `robofmu certificate --json`'s bounds."""
     return {key: extreme["value"] for key, extreme in result["bounds"].items()}
+
+
+def drive_trains(result):
+    """{field: per-joint values} of the drive trains `robofmu certificate --json` certified, for Model."""
+    return {field: [joint["drive"][field] for joint in result["joints"]] for field in reference.DRIVE_FIELDS}
 
 
 def free_joints(result):

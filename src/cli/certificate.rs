@@ -10,10 +10,12 @@ use robofmu::tuning::certificate::GainPattern;
 use std::process::ExitCode;
 
 /// Certify the continuous closed loop (RMRC vd = J^+ (xd' + K x~), PI drive
-/// tau = Kp v~ + Ki xi with Kp = diag(kp_i + gamma_i), Ki = alpha Kp, rigid plant without
-/// friction) from the design start |x~(t0)| <= z0, v~(t0) = 0, xi(t0) = Ki^-1 g(q0):
-/// |x~(t)| <= sigma_x for all t and |x~(t)| <= c_x after T, with c_x falling like
-/// 1/gamma (docs/certificate.md). The bounds are taken over the region of the tube.
+/// tau = Kp v~ + Ki xi with Kp = diag(kp_i + gamma_i), Ki = alpha Kp, the plant with its
+/// drive trains: armature, viscous and Coulomb friction) from the design start
+/// |x~(t0)| <= z0, v~(t0) = 0, xi(t0) = Ki^-1 g(q0): |x~(t)| <= sigma_x for all t and
+/// |x~(t)| <= c_x after T, with c_x falling like 1/gamma, and no joint's torque reaching
+/// its drive's limit, so the limit changes nothing (docs/certificate.md). The bounds are
+/// taken over the region of the tube.
 #[derive(clap::Args, Debug)]
 pub struct CertificateArgs {
     #[command(flatten)]

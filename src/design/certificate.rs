@@ -7,7 +7,7 @@ use super::json::{extreme_json, merge};
 use crate::progress::Progress;
 use crate::tuning::certificate::{
     Bound, CERTIFICATE_SAMPLING, Certificate, CertificateBounds, CertificateError, CertificateGains,
-    CertificateProblem, CertifiedGamma, GainPattern, NullSpace, certificate_bounds, certify,
+    CertificateProblem, CertifiedGamma, GainPattern, NullSpace, TORQUE_MARGIN, certificate_bounds, certify,
     gamma_for_target, threshold_gamma,
 };
 use nalgebra::{Matrix3, Vector3};
@@ -132,8 +132,12 @@ impl RegionCertificate {
             "friction": {
                 "viscous": bounds.friction.viscous,
                 "coulomb": bounds.friction.coulomb,
-                "outside": !bounds.friction.is_zero(),
             },
+            "joints": bounds.joints.iter().zip(&bounds.joint_torque).map(|(joint, torque)| json!({
+                "name": joint.name,
+                "drive": joint.drive,
+                "TQ": extreme_json(torque),
+            })).collect::<Vec<_>>(),
             "bounds": extremes,
             "kp": run.pattern.kp,
             "alpha": run.pattern.alpha,
@@ -194,7 +198,14 @@ fn one_certificate_json(gamma: &[f64], c: &Certificate) -> Value {
         "T": c.settling_time,
         "T_perron": c.settling_time_perron,
         "free_joint_drift": c.free_joint_drift,
-        "friction_outside": c.friction_outside.is_some(),
+        "joint_torque": c.joint_torque.iter().map(|t| json!({
+            "joint": t.joint,
+            "bound": t.bound,
+            "ideal": t.ideal,
+            // null: no limit known.
+            "limit": t.limit.is_finite().then_some(t.limit),
+        })).collect::<Vec<_>>(),
+        "torque_margin": TORQUE_MARGIN,
     })
 }
 

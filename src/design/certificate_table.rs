@@ -3,7 +3,7 @@
 
 use super::certificate::RegionCertificate;
 use super::table::{row, significant};
-use crate::tuning::certificate::{Bound, Certificate, CertificateError, NullSpace};
+use crate::tuning::certificate::{Bound, Certificate, CertificateError, NullSpace, TORQUE_MARGIN};
 use nalgebra::Vector3;
 use std::fmt::Write;
 
@@ -82,6 +82,19 @@ fn certificate_rows(out: &mut String, c: &Certificate) {
             "rad: |q_W(t) - q_W(t0)| <= B_Z + 2 kgW / (alpha d_min) (R4)",
         );
     }
+    for t in &c.joint_torque {
+        let limit = if t.limit.is_finite() {
+            format!("below its limit {} (R9)", significant(t.limit))
+        } else {
+            "no limit known (R9)".to_owned()
+        };
+        row(
+            out,
+            &format!("|tau| {}", t.joint),
+            t.bound,
+            &format!("(1 + {TORQUE_MARGIN}) TQ + sqrt(d_i d_min) B_E, {limit}"),
+        );
+    }
 }
 
 impl RegionCertificate {
@@ -118,16 +131,24 @@ impl RegionCertificate {
             }
         }
         if bounds.friction.is_zero() {
-            out.push_str("  friction: none (A1 holds; armature is part of M)\n");
+            out.push_str("  friction: none (armature is part of M)\n");
         } else {
             let _ = writeln!(
                 out,
-                "  friction: viscous up to {} N m s/rad, |coulomb| = {} N m: OUTSIDE the certificate, which holds for the plant without friction (A1); use --drives none for the paper's plant",
+                "  friction: viscous up to {} N m s/rad (inside p, and kMB in (B5)), |coulomb| = {} N m (a bounded disturbance, FC in (D3))",
                 significant(bounds.friction.viscous),
                 significant(bounds.friction.coulomb)
             );
         }
         out.push_str("bounds (section 3), each the largest found over the region\n");
+        for (joint, torque) in bounds.joints.iter().zip(&bounds.joint_torque) {
+            row(
+                &mut out,
+                &format!("TQ {}", joint.name),
+                torque.value,
+                "|p_i + g_i|: the ideal motion's torque at the joint (R9)",
+            );
+        }
         let square = bounds.null_space == NullSpace::Square;
         for &b in &Bound::ALL {
             if square && b.of_free_joints() {
@@ -181,9 +202,6 @@ impl RegionCertificate {
                         significant(c.drive.spread())
                     );
                     certificate_rows(&mut out, &c);
-                    if c.friction_outside.is_some() {
-                        out.push_str("  (for the plant without the robot's friction, see above)\n");
-                    }
                 }
                 Err(e) => {
                     let _ = writeln!(out, "  no certificate: {e}");
@@ -261,12 +279,6 @@ impl RegionCertificate {
                     let _ = writeln!(out, "  no gamma certifies c_x <= {}: {e}", significant(*c));
                 }
             }
-        }
-        if !self.bounds.friction.is_zero() {
-            let _ = writeln!(
-                out,
-                "  (for the robot without its friction, which is outside this certificate: --drives none tunes the rigid plant)"
-            );
         }
         out
     }

@@ -134,7 +134,9 @@ impl Figure {
 }
 
 impl RegionFigures for ConfigurationFigures {
-    const COUNT: usize = FIGURES.len();
+    fn count(&self) -> usize {
+        FIGURES.len()
+    }
 
     fn score(&self, k: usize) -> f64 {
         FIGURES[k].score(self)

@@ -34,8 +34,8 @@ const MOVES_PER_STEP: usize = 3;
 
 /// What a set of region bounds is the extremes of, at one region point.
 pub trait RegionFigures: Clone {
-    /// How many figures there are.
-    const COUNT: usize;
+    /// How many figures there are (the same at every region point).
+    fn count(&self) -> usize;
     /// Figure `k` (0-based) as a score to maximise.
     fn score(&self, k: usize) -> f64;
 }
@@ -215,7 +215,7 @@ impl<F: RegionFigures> Best<F> {
     fn record(&mut self, sample: &Sample<F>) {
         self.evaluated += 1;
         if self.best.is_empty() {
-            self.best = vec![sample.clone(); F::COUNT];
+            self.best = vec![sample.clone(); sample.figures.count()];
         }
         for (k, best) in self.best.iter_mut().enumerate() {
             if sample.figures.score(k) > best.figures.score(k) {
@@ -297,7 +297,7 @@ where
     } else {
         0.0
     };
-    let climbs: Vec<(usize, &Sample<S::Figures>)> = (0..S::Figures::COUNT)
+    let climbs: Vec<(usize, &Sample<S::Figures>)> = (0..best.best.len())
         .flat_map(|k| {
             starts(&samples, k, sampling.climb_starts)
                 .into_iter()

@@ -1,7 +1,7 @@
 use super::figures::{Bound, CertificateFigureEvaluator, CertificateFigures};
 use crate::control::trajectory::Trajectory;
 use crate::kinematics::{TaskKinematics, TaskSpace};
-use crate::model::Robot;
+use crate::model::{DriveTrain, Robot};
 use crate::progress::Progress;
 use crate::tuning::region_search::{FigureSource, FreeJoints, RegionFigures, explore};
 use crate::tuning::{Extreme, FrictionBounds, Region, RegionError, RegionPoint, SINGULAR_RATIO, Sampling};
@@ -70,8 +70,19 @@ pub struct CertificateBounds {
     pub null_space: NullSpace,
     /// One per [`Bound::ALL`], in that order.
     pub extremes: Vec<Extreme>,
-    /// The robot's drive trains' friction, which the certificate does not cover (A1).
+    /// TQ_i = |p_i + g_i|, per joint: the torque the ideal motion asks of it (R9).
+    pub joint_torque: Vec<Extreme>,
+    /// The joints' names and drive trains (friction, torque limit), in the chain's order.
+    pub joints: Vec<JointDrive>,
+    /// The drive trains' friction: viscous inside p and (B5), Coulomb through FC (D3).
     pub friction: FrictionBounds,
+}
+
+/// A joint's name and its drive train, as the certificate covers it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointDrive {
+    pub name: String,
+    pub drive: DriveTrain,
 }
 
 impl CertificateBounds {
@@ -84,11 +95,17 @@ impl CertificateBounds {
     }
 }
 
+/// The bounds of [`Bound::ALL`], then each joint's torque.
 impl RegionFigures for CertificateFigures {
-    const COUNT: usize = Bound::COUNT;
+    fn count(&self) -> usize {
+        Bound::COUNT + self.joint_torque.len()
+    }
 
     fn score(&self, k: usize) -> f64 {
-        self.0[k]
+        match k.checked_sub(Bound::COUNT) {
+            Some(joint) => self.joint_torque[joint],
+            None => self.bounds[k],
+        }
     }
 }
 
@@ -193,15 +210,16 @@ pub fn certificate_bounds(
         radius,
     };
     let explored = explore(robot, region, ws, &free, sampling, source, progress)?;
-    let extremes: Vec<Extreme> = (0..Bound::COUNT)
-        .map(|k| {
-            let sample = &explored.best[k];
-            Extreme {
-                value: sample.figures.0[k],
-                at: sample.point.clone(),
-            }
+    let mut extremes: Vec<Extreme> = explored
+        .best
+        .iter()
+        .enumerate()
+        .map(|(k, sample)| Extreme {
+            value: sample.figures.score(k),
+            at: sample.point.clone(),
         })
         .collect();
+    let joint_torque = extremes.split_off(Bound::COUNT);
     let bounds = CertificateBounds {
         space,
         dof: n,
@@ -210,6 +228,15 @@ pub fn certificate_bounds(
         samples: explored.evaluated,
         null_space,
         extremes,
+        joint_torque,
+        joints: robot
+            .joints
+            .iter()
+            .map(|j| JointDrive {
+                name: j.name.clone(),
+                drive: j.drive,
+            })
+            .collect(),
         friction: FrictionBounds::of(robot),
     };
     let jacobian = bounds.value(Bound::Jacobian);

@@ -5,7 +5,7 @@ use super::comparison::{
 };
 use super::figures::Bound;
 use crate::decompositions::NotConverged;
-use crate::tuning::{Extreme, FrictionBounds};
+use crate::tuning::Extreme;
 use nalgebra::Vector3;
 use std::fmt;
 
@@ -14,6 +14,10 @@ pub const ETA: f64 = 0.01;
 /// The box the comparison system is linearised on is this much wider than the bounds
 /// it must hold (R3).
 const BOX_MARGIN: f64 = 1e-3;
+/// The ideal motion's torques TQ_i are sampled maxima (A6); a torque limit is a hard
+/// edge, so (R9) takes them this much larger (the fresh states of tests/test_certificate.py
+/// come within 1.1 % of them).
+pub const TORQUE_MARGIN: f64 = 0.05;
 /// Rounds of the box iteration (R3) before it is taken as not settling.
 const BOX_ROUNDS: usize = 10_000;
 
@@ -78,9 +82,19 @@ pub struct Certificate {
     pub settling_time_perron: f64,
     /// n > m: |q_W(t) - q_W(t0)| <= B_Z + 2 kgW / (alpha d_min) (R4).
     pub free_joint_drift: Option<f64>,
-    /// The robot's friction, when it has some: the certificate holds for the plant
-    /// without it (A1), so for this robot it is outside the certificate.
-    pub friction_outside: Option<FrictionBounds>,
+    /// Per joint, the most torque the certified motion asks of its drive (R9).
+    pub joint_torque: Vec<TorqueBound>,
+}
+
+/// |tau_i(t)| <= bound = (1 + margin) TQ_i + sqrt(d_i d_min) B_E for all t >= t0 (R9), below the
+/// drive's limit: the limit is never reached, so the certificate holds with it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TorqueBound {
+    pub joint: String,
+    pub bound: f64,
+    /// (1 + margin) TQ_i, the ideal motion's share of the bound.
+    pub ideal: f64,
+    pub limit: f64,
 }
 
 /// Why there is no certificate, and what would give one.
@@ -130,6 +144,8 @@ pub enum CertificateError {
     NoConsistentBox { box_x: f64, box_v: f64 },
     /// No gamma up to `gamma` gives c_x <= c.
     TargetOutOfReach { c: f64, gamma: f64, c_x: f64 },
+    /// (R9): the certified motion may ask a joint for more torque than its drive gives.
+    TorqueLimit(TorqueBound),
 }
 
 impl CertificateError {
@@ -141,7 +157,7 @@ impl CertificateError {
                 | CertificateError::LeavesTube { .. }
                 | CertificateError::FreeJointDrift { .. }
                 | CertificateError::NoConsistentBox { .. }
-        )
+        ) || matches!(self, CertificateError::TorqueLimit(t) if t.ideal < t.limit)
     }
 }
 
@@ -223,6 +239,28 @@ impl fmt::Display for CertificateError {
                 f,
                 "no gamma up to {gamma:e} certifies c = {c}: there c_x = {c_x:.4e}"
             ),
+            CertificateError::TorqueLimit(t) => {
+                write!(
+                    f,
+                    "joint {} may be asked for up to {:.4e} N m (N) but its drive gives at most {} (R9), {:.3} times its limit: the ideal motion in the tube needs up to TQ = {:.4e}",
+                    t.joint,
+                    t.bound,
+                    t.limit,
+                    t.bound / t.limit,
+                    t.ideal
+                )?;
+                if t.ideal < t.limit {
+                    write!(
+                        f,
+                        " and the drive's torque error the rest; raise gamma or lower z0"
+                    )
+                } else {
+                    write!(
+                        f,
+                        " alone, which no gain changes; slow the trajectory, narrow the tube, or raise the limit"
+                    )
+                }
+            }
         }
     }
 }
@@ -349,6 +387,34 @@ fn consistent_system(
     Err(CertificateError::NoConsistentBox { box_x, box_v })
 }
 
+/// (R9): tau = D phi + g = p + e + g, so |tau_i| <= TQ_i + |e_i| and |e_i| <=
+/// sqrt(d_i) |D^(-1/2) e| = sqrt(d_i d_min) E <= sqrt(d_i d_min) B_E, TQ_i with its margin;
+/// Err at the first joint whose bound reaches its limit.
+fn torque_bounds(
+    bounds: &CertificateBounds,
+    gains: &CertificateGains,
+    drive: &DriveSpread,
+    box_e: f64,
+) -> Result<Vec<TorqueBound>, CertificateError> {
+    let torques = bounds.joints.iter().zip(&bounds.joint_torque).zip(gains.drive());
+    torques
+        .map(|((joint, ideal), d)| {
+            let ideal = (1.0 + TORQUE_MARGIN) * ideal.value;
+            let torque = TorqueBound {
+                joint: joint.name.clone(),
+                bound: ideal + (d * drive.d_min).sqrt() * box_e,
+                ideal,
+                limit: joint.drive.torque_limit,
+            };
+            if torque.bound < torque.limit {
+                Ok(torque)
+            } else {
+                Err(CertificateError::TorqueLimit(torque))
+            }
+        })
+        .collect()
+}
+
 /// The certificate of docs/certificate.md section 7 for the gains, from the design start
 /// (|x~(t0)| <= z0, v~(t0) = 0, xit(t0) = 0: xi(t0) = Ki^-1 g(q0)).
 ///
@@ -356,8 +422,8 @@ fn consistent_system(
 /// linearised on holds it (and, n > m, (R4) the free joints stay in their box). Then for
 /// all t >= t0: |x~| <= sigma_x = B_X, |xit| <= B_Z, |v~| <= sigma_v, and
 /// y(t) <= y_inf + theta e^(-mu (t - t0)) pi, so |x~| <= c_x = (1 + eta) y_inf_X for
-/// t >= t0 + T (R5, R6). The null-space gain k0 of robofmu's RMRC is taken as 0, and
-/// friction as absent (A1): a robot with friction gets `friction_outside`.
+/// t >= t0 + T (R5, R6), and (R9) no joint's torque reaches its limit. The null-space
+/// gain k0 of robofmu's RMRC is taken as 0; the drive trains' friction is covered (A1).
 pub fn certify(
     bounds: &CertificateBounds,
     gains: &CertificateGains,
@@ -379,6 +445,7 @@ pub fn certify(
         }
         _ => None,
     };
+    let joint_torque = torque_bounds(bounds, gains, &drive, invariant[2])?;
     let a = &system.a;
     let y_inf = -a.lu().solve(&system.b).expect("(R1): A is nonsingular");
     let (mu, pi) = perron_pair(a).map_err(|error| CertificateError::NotConverged {
@@ -409,7 +476,7 @@ pub fn certify(
         pi,
         theta,
         free_joint_drift,
-        friction_outside: (!bounds.friction.is_zero()).then_some(bounds.friction),
+        joint_torque,
         system,
     })
 }

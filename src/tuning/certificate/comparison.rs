@@ -52,13 +52,13 @@ pub struct ComparisonSystem {
 /// xit(t0) = 0, so phi(t0) = 0 and e(t0) = -p(t0, q0)) and K = k I:
 ///
 /// ```text
-/// cE = s_D (DJ0 + kdJp1 k Xbar + kJKJ + alpha + kG/d + 2 GamV0 + 2 kGam kJpK Xbar + kGam Vbar) + PD/d
+/// cE = s_D (DJ0 + kdJp1 k Xbar + kJKJ + alpha + kG/d + 2 GamV0 + 2 kGam kJpK Xbar + kGam Vbar + kMB) + PD/d
 ///
 ///      | -k + JPX/d                    alpha kJ              kJ                    |
 /// A =  | vX + (GL + kG vX)/(alpha d)   -alpha + kG/d         1 + kG/(alpha d)      |
 ///      | cE vX + s_D GL/d              cE alpha              -d/lambda_max{M} + cE |
 ///
-/// b  = (JP0/d, v0 + (G0 + kG v0)/(alpha d), cE v0 + (s_D G0 + P1)/d),
+/// b  = (JP0/d, v0 + (G0 + kG v0)/(alpha d), cE v0 + (s_D G0 + P1)/d + s_D FC),
 /// y0 = (x0, 0, (P0 + PX x0)/d),
 /// ```
 ///
@@ -96,7 +96,8 @@ pub fn comparison_system(
         + kg / d;
     let residual_c = 2.0 * v(Bound::NominalChristoffel)
         + 2.0 * v(Bound::Christoffel) * v(Bound::PseudoInverseGain) * box_x
-        + v(Bound::Christoffel) * box_v;
+        + v(Bound::Christoffel) * box_v
+        + v(Bound::ViscousAcceleration);
     let ce = s_d * (residual_m + residual_c) + v(Bound::TorqueSlope) / d;
     #[rustfmt::skip]
     let a = Matrix3::new(
@@ -107,7 +108,7 @@ pub fn comparison_system(
     let b = Vector3::new(
         jp0 / d,
         v0 + (g0 + kg * v0) / (alpha * d),
-        ce * v0 + (s_d * g0 + v(Bound::TorqueRate)) / d,
+        ce * v0 + (s_d * g0 + v(Bound::TorqueRate)) / d + s_d * v(Bound::CoulombAcceleration),
     );
     ComparisonSystem {
         a,

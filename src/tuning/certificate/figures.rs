@@ -5,7 +5,7 @@ use crate::dynamics::{coriolis_matrix, crba, gravity};
 use crate::kinematics::TaskSpace;
 use crate::model::Robot;
 use crate::workspace::Workspace;
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
 
 /// Step of the central differences of g(q) for G = dg/dq (rad, m).
 const GRAVITY_STEP: f64 = 1e-6;
@@ -14,6 +14,9 @@ const TORQUE_STEP: f64 = 1e-4;
 /// Size of the task errors p(t, q, x) is read at for its split p0 + L x + Q[x] (exact
 /// for any size: p is quadratic in x).
 const SPLIT_STEP: f64 = 0.1;
+/// Up to this many joints with Coulomb friction, FC is the exact maximum over the
+/// 2^(n-1) sign patterns; above, sqrt(n) ||M^-1 diag(coulomb)|| bounds it.
+const EXACT_COULOMB_JOINTS: usize = 10;
 
 /// The region bounds of the certificate (docs/certificate.md, section 3), each the
 /// maximum over the region of a per-configuration quantity at (t, q). Symbols as the
@@ -61,6 +64,11 @@ pub enum Bound {
     TorqueRate,
     /// PD = ||dp/dq|| (x~ = xd(t) - h(q) differentiated too).
     TorqueSlope,
+    /// kMB = ||M^-1 B||, B = diag(viscous): the viscous friction's share of r_C (B5).
+    ViscousAcceleration,
+    /// FC = max |M^-1 diag(coulomb) s| over |s_i| <= 1: the Coulomb friction, a bounded
+    /// disturbance of the drive's torque error (D3).
+    CoulombAcceleration,
     /// kgW = |g_W| (n > m).
     FreeGravity,
     /// ||J_W||, the columns of J of the joints W: must vanish (n > m).
@@ -68,7 +76,7 @@ pub enum Bound {
 }
 
 impl Bound {
-    pub const ALL: [Bound; 22] = [
+    pub const ALL: [Bound; 24] = [
         Bound::MassMax,
         Bound::Jacobian,
         Bound::Gravity,
@@ -89,6 +97,8 @@ impl Bound {
         Bound::TaskTorqueQuadratic,
         Bound::TorqueRate,
         Bound::TorqueSlope,
+        Bound::ViscousAcceleration,
+        Bound::CoulombAcceleration,
         Bound::FreeGravity,
         Bound::FreeColumns,
     ];
@@ -122,6 +132,8 @@ impl Bound {
             Bound::TaskTorqueQuadratic => "JPQ",
             Bound::TorqueRate => "P1",
             Bound::TorqueSlope => "PD",
+            Bound::ViscousAcceleration => "kMB",
+            Bound::CoulombAcceleration => "FC",
             Bound::FreeGravity => "kgW",
             Bound::FreeColumns => "kJW",
         }
@@ -150,6 +162,8 @@ impl Bound {
             Bound::TaskTorqueQuadratic => "J Q unfolding (B1')",
             Bound::TorqueRate => "|dp/ds along (1, vd)| (B6)",
             Bound::TorqueSlope => "||dp/dq|| (B6)",
+            Bound::ViscousAcceleration => "||M^-1 diag(viscous)|| (B5)",
+            Bound::CoulombAcceleration => "max |M^-1 diag(coulomb) s|, |s_i| <= 1 (D3)",
             Bound::FreeGravity => "|g_W| of the free joints W (R4)",
             Bound::FreeColumns => "||J_W||: vanishes for a supported n > m",
         }
@@ -161,20 +175,25 @@ impl Bound {
     }
 }
 
-/// Every [`Bound`]'s quantity at one region point.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct CertificateFigures(pub [f64; Bound::COUNT]);
+/// Every [`Bound`]'s quantity at one region point, and the torque each joint gives there.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CertificateFigures {
+    pub bounds: [f64; Bound::COUNT],
+    /// |p_i + g_i| at the point's own task error x~ = xd(t) - h(q): the torque the ideal
+    /// motion asks of joint i (its drive gives tau = p + e + g, section 7, (R9)).
+    pub joint_torque: Vec<f64>,
+}
 
 impl std::ops::Index<Bound> for CertificateFigures {
     type Output = f64;
     fn index(&self, bound: Bound) -> &f64 {
-        &self.0[bound.index()]
+        &self.bounds[bound.index()]
     }
 }
 
 impl std::ops::IndexMut<Bound> for CertificateFigures {
     fn index_mut(&mut self, bound: Bound) -> &mut f64 {
-        &mut self.0[bound.index()]
+        &mut self.bounds[bound.index()]
     }
 }
 
@@ -226,17 +245,14 @@ fn gravity_rate(robot: &Robot, ws: &mut Workspace, q: &[f64]) -> DMatrix<f64> {
 }
 
 /// (kGam, GamV0) from the Christoffel symbols of the second kind, Gamma(u, w) =
-/// M^-1 C(q, u) w. A singular M (massless links) leaves both infinite.
+/// M^-1 C(q, u) w.
 fn christoffel_bounds(
     robot: &Robot,
     ws: &mut Workspace,
     q: &[f64],
-    mass: DMatrix<f64>,
+    mass_factor: &Cholesky<f64, Dyn>,
     u0: &DVector<f64>,
 ) -> Result<(f64, f64), MotionSingularity> {
-    let Some(mass_factor) = mass.cholesky() else {
-        return Ok((f64::INFINITY, f64::INFINITY));
-    };
     let n = robot.dof();
     let mut unit = vec![0.0; n];
     let christoffel: Vec<DMatrix<f64>> = (0..n)
@@ -254,6 +270,41 @@ fn christoffel_bounds(
         unfolding_norm(Bound::Christoffel, christoffel.iter())?,
         spectral_norm(Bound::NominalChristoffel, &nominal)?,
     ))
+}
+
+/// (kMB, FC): ||M^-1 diag(viscous)||, and the largest |M^-1 diag(coulomb) s| over the
+/// cube |s_i| <= 1 (a convex function's maximum is at a vertex; s and -s give the same,
+/// so 2^(c-1) vertices for the c joints with Coulomb friction, visited in Gray-code order,
+/// one column added per vertex).
+fn friction_bounds(robot: &Robot, mass_factor: &Cholesky<f64, Dyn>) -> Result<(f64, f64), MotionSingularity> {
+    let n = robot.dof();
+    let drives: Vec<_> = robot.joints.iter().map(|j| j.drive).collect();
+    let viscous = mass_factor.solve(&DMatrix::from_diagonal(&DVector::from_fn(n, |i, _| {
+        drives[i].viscous
+    })));
+    let viscous_norm = spectral_norm(Bound::ViscousAcceleration, &viscous)?;
+    let rubbing: Vec<usize> = (0..n).filter(|&i| drives[i].coulomb > 0.0).collect();
+    if rubbing.is_empty() {
+        return Ok((viscous_norm, 0.0));
+    }
+    let columns = DMatrix::from_fn(n, rubbing.len(), |r, c| {
+        if r == rubbing[c] { drives[r].coulomb } else { 0.0 }
+    });
+    let coulomb = mass_factor.solve(&columns);
+    if rubbing.len() > EXACT_COULOMB_JOINTS {
+        let norm = spectral_norm(Bound::CoulombAcceleration, &coulomb)?;
+        return Ok((viscous_norm, norm * (rubbing.len() as f64).sqrt()));
+    }
+    let mut vertex: DVector<f64> = coulomb.column_sum();
+    let mut signs = vec![1.0; rubbing.len()];
+    let mut largest = vertex.norm();
+    for step in 1..1usize << (rubbing.len() - 1) {
+        let flip = step.trailing_zeros() as usize;
+        vertex.axpy(-2.0 * signs[flip], &coulomb.column(flip), 1.0);
+        signs[flip] = -signs[flip];
+        largest = largest.max(vertex.norm());
+    }
+    Ok((viscous_norm, largest))
 }
 
 /// p0, L and the slices Q(e_i, .) of p = p0 + L x + Q[x], read exactly from p at x = 0,
@@ -314,7 +365,10 @@ impl CertificateFigureEvaluator {
         t: f64,
         q: &[f64],
     ) -> Result<CertificateFigures, MotionSingularity> {
-        let mut f = CertificateFigures([0.0; Bound::COUNT]);
+        let mut f = CertificateFigures {
+            bounds: [0.0; Bound::COUNT],
+            joint_torque: Vec::new(),
+        };
         let motion = &mut self.motion;
         motion.at(robot, ws, trajectory, t, q)?;
         let k = motion.task_gain;
@@ -340,7 +394,25 @@ impl CertificateFigureEvaluator {
         f[Bound::ProjectedTaskGain] = k * spectral_norm(Bound::ProjectedTaskGain, &(jp * j))?;
         f[Bound::PseudoInverseGain] = k * spectral_norm(Bound::PseudoInverseGain, jp)?;
 
-        (f[Bound::Christoffel], f[Bound::NominalChristoffel]) = christoffel_bounds(robot, ws, q, mass, &u0)?;
+        // A singular M (massless links) leaves the bounds through M^-1 infinite.
+        match mass.cholesky() {
+            Some(mass_factor) => {
+                (f[Bound::Christoffel], f[Bound::NominalChristoffel]) =
+                    christoffel_bounds(robot, ws, q, &mass_factor, &u0)?;
+                (f[Bound::ViscousAcceleration], f[Bound::CoulombAcceleration]) =
+                    friction_bounds(robot, &mass_factor)?;
+            }
+            None => {
+                for bound in [
+                    Bound::Christoffel,
+                    Bound::NominalChristoffel,
+                    Bound::ViscousAcceleration,
+                    Bound::CoulombAcceleration,
+                ] {
+                    f[bound] = f64::INFINITY;
+                }
+            }
+        }
 
         let (p0, linear, quadratic) = torque_split(motion, robot, ws);
         f[Bound::NominalTorque] = p0.norm();
@@ -360,6 +432,9 @@ impl CertificateFigureEvaluator {
             Bound::FreeColumns,
             &DMatrix::from_fn(j.nrows(), free.len(), |r, c| j[(r, free[c])]),
         )?;
+
+        let own_torque = motion.torque_at_task_error(robot, ws) + &motion.gravity;
+        f.joint_torque = own_torque.iter().map(|tau| tau.abs()).collect();
 
         let vd = motion.velocity_and_acceleration(&motion.task_error).0;
         f[Bound::TorqueRate] = self.nominal_torque_rate(robot, ws, trajectory, t, q, &vd)?;

@@ -57,11 +57,13 @@ impl MotionSingularity {
 ///
 /// ```text
 /// vd = J^+ y,   a0 = dJ^+[vd] y + J^+ (xd'' - K^2 x),   dJ^+[u] = sum_k u_k d(J^+)/dq_k,
-/// p(t, q, x) = M(q) a0 + c_q(vd) = rnea(q, vd, a0) - g(q),
+/// p(t, q, x) = M(q) a0 + c_q(vd) + B vd = rnea(q, vd, a0) - g(q) + B vd,
 /// ```
 ///
 /// the joint velocity and acceleration along which x~' = -K x~ exactly, and the torque
-/// it takes, gravity excluded. p is exactly quadratic in x. J^+ = J^T (J J^T)^-1 and
+/// it takes, gravity excluded, the drive trains' viscous friction B = diag(viscous)
+/// included (their Coulomb friction is a bounded disturbance, (D3)). p is exactly
+/// quadratic in x. J^+ = J^T (J J^T)^-1 and
 ///
 /// ```text
 /// d(J^+)/dq_k = -J^+ (dJ/dq_k) J^+ + (I - J^+ J) (dJ/dq_k)^T (J J^T)^-1.
@@ -85,6 +87,8 @@ pub struct IdealMotion {
     pub pseudo_inverse_derivatives: Vec<DMatrix<f64>>,
     /// g(q).
     pub gravity: DVector<f64>,
+    /// The diagonal of B, the drive trains' viscous friction.
+    viscous: DVector<f64>,
     /// Products of d(J^+)/dq_k's formula, kept between calls.
     scratch: [DMatrix<f64>; 4],
 }
@@ -105,6 +109,7 @@ impl IdealMotion {
             jacobian_derivatives: vec![DMatrix::zeros(m, n); n],
             pseudo_inverse_derivatives: vec![DMatrix::zeros(n, m); n],
             gravity: DVector::zeros(n),
+            viscous: DVector::from_iterator(n, robot.joints.iter().map(|j| j.drive.viscous)),
             scratch: [
                 DMatrix::zeros(n, n),
                 DMatrix::zeros(n, m),
@@ -180,10 +185,11 @@ impl IdealMotion {
         (vd, a0)
     }
 
-    /// p(t, q, x) = rnea(q, vd, a0) - g(q).
+    /// p(t, q, x) = rnea(q, vd, a0) - g(q) + B vd.
     pub fn torque(&self, robot: &Robot, ws: &mut Workspace, x: &DVector<f64>) -> DVector<f64> {
         let (vd, a0) = self.velocity_and_acceleration(x);
         rnea(robot, ws, &self.q, vd.as_slice(), a0.as_slice()) - &self.gravity
+            + self.viscous.component_mul(&vd)
     }
 
     /// p at the loop's own task error, p(t, q, x~(t, q)).

@@ -2,8 +2,9 @@
 //! (docs/certificate.md; the equation labels below are its).
 //!
 //! The loop: vd = J^+ (xd' + K x~), K = k I; tau = D v~ + alpha D xi, xi' = v~,
-//! D = diag(kp_i + gamma_i); M(q) qdd + C(q, qd) qd + g(q) = tau (armature inside M, no
-//! friction: A1), continuous in time (A7), started at the design start |x~(t0)| <= z0,
+//! D = diag(kp_i + gamma_i); M(q) qdd + C(q, qd) qd + g(q) + tau_f(qd) = tau (armature
+//! inside M; the drive trains' friction tau_f, viscous inside the ideal torque p, Coulomb a
+//! bounded disturbance: A1), continuous in time (A7), started at the design start |x~(t0)| <= z0,
 //! v~(t0) = 0, xi(t0) = (alpha D)^-1 g(q0). The null-space term of robofmu's RMRC is
 //! taken as absent (k0 = 0). The three scalars X = |x~|, Z = |xit| (xit = xi -
 //! (alpha D)^-1 g(q)) and E = |D^(-1/2) e| / sqrt(d_min) (e = D (v~ + alpha xit) - p, p the
@@ -26,9 +27,8 @@
 //!
 //! Redundant tasks (n > m) are covered only when the null space of J is spanned by joints
 //! whose columns of J vanish on the region (A3, the PUMA 560's position task with the wrist
-//! centre as tip); the region then includes a box of those joints. A robot with friction
-//! gets its certificate for the frictionless plant, marked
-//! [`Certificate::friction_outside`].
+//! centre as tip); the region then includes a box of those joints. The certified motion
+//! never asks a joint for its torque limit (R9), so the limit does not change it.
 
 mod bounds;
 mod certify;
@@ -38,10 +38,12 @@ mod gamma_search;
 mod ideal_motion;
 
 pub use bounds::{
-    CERTIFICATE_SAMPLING, CertificateBounds, CertificateProblem, NullSpace, VANISHING_COLUMN,
+    CERTIFICATE_SAMPLING, CertificateBounds, CertificateProblem, JointDrive, NullSpace, VANISHING_COLUMN,
     certificate_bounds,
 };
-pub use certify::{Certificate, CertificateError, CertificateGains, ETA, certify};
+pub use certify::{
+    Certificate, CertificateError, CertificateGains, ETA, TORQUE_MARGIN, TorqueBound, certify,
+};
 pub use figures::{Bound, CertificateFigureEvaluator, CertificateFigures};
 pub use gamma_search::{CertifiedGamma, GAMMA_CEILING, GainPattern, gamma_for_target, threshold_gamma};
 pub use ideal_motion::{IdealMotion, MotionSingularity};
