@@ -5,10 +5,10 @@
 
 mod common;
 
-use common::{export_closed_loop, library_of_this_build};
+use common::{export_closed_loop, library_of_this_build, recording_request};
 use robofmu::kinematics::TaskSpace;
 use robofmu::master::allocation_count::CountingAllocator;
-use robofmu::master::{Recorder, Request, Scheme, simulate};
+use robofmu::master::{Recorder, simulate};
 use robofmu::package::FmiVersion;
 use robofmu::progress::Silent;
 use std::path::Path;
@@ -24,26 +24,9 @@ fn run(system: &Path) -> Recorder {
     run_with(system, &[])
 }
 
-/// A Gauss-Seidel run of `system` to STOP with `settings` (`COMPONENT.VARIABLE=VALUE`),
-/// recording every step.
-fn request<'a>(system: &'a Path, settings: &'a [String]) -> Request<'a> {
-    Request {
-        system,
-        scheme: Scheme::GaussSeidel,
-        step: None,
-        stop: Some(STOP),
-        design: None,
-        settings,
-        record_every: Some(1),
-        record_interval: None,
-        settle: None,
-        strict: false,
-    }
-}
-
 /// The record of every step of `system` with `settings`.
 fn run_with(system: &Path, settings: &[String]) -> Recorder {
-    let report = simulate(&request(system, settings), &mut Silent).unwrap();
+    let report = simulate(&recording_request(system, STOP, settings), &mut Silent).unwrap();
     assert!(
         report.failure.is_none(),
         "{}: {:?}",

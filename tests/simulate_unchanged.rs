@@ -103,6 +103,7 @@ fn the_shipped_systems_run_as_recorded() {
                 record_interval: Some(1.0 / 60.0),
                 settle: None,
                 strict: false,
+                retry: 0,
             };
             let mut progress = AllocatingProgress::default();
             let report = simulate(&request, &mut progress).unwrap();

@@ -45,6 +45,7 @@ pub fn simulate(
             record_interval: None,
             settle,
             strict,
+            retry: 0,
         };
         run(&request, &mut Silent).map_err(|e| match e {
             SimulateError::Usage(message) => PyValueError::new_err(message),

@@ -96,6 +96,13 @@ pub struct SimulateArgs {
     /// Refuse to run when the drive gains (after --set and --params) put a robofmu PiDrive + Manipulator pair past its co-simulation step limit at this step and master; without it, that is a warning naming the joint. Gains set without xi0 always get xi0 = (old Ki xi0) / new Ki, so that the integral starts with the torque the system's files gave it (g(q0) in an export)
     #[arg(long)]
     strict: bool,
+    /// Take a step again that an FMU refuses (Discard or Error) or after which an output
+    /// is not finite: every FMU's state is restored and the step taken as two of h/2, each
+    /// again so, up to N halvings; then the grid resumes (the record and tracking keep the
+    /// grid's points). Needs FMI 2.0 FMUs that declare canGetAndSetFMUstate; the summary
+    /// counts the retried steps. 0: a failed step ends the run.
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    retry: u32,
 }
 
 pub fn run(args: &SimulateArgs) -> ExitCode {
@@ -123,6 +130,7 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
         record_interval: args.animate.is_some().then_some(1.0 / FRAME_RATE),
         settle: args.settle,
         strict: args.strict,
+        retry: args.retry,
     };
     let report = with_progress(|progress| simulate(&request, progress));
     let report = match report {
@@ -263,6 +271,7 @@ fn batch_run(
         record_interval: None,
         settle: run.settle.or(args.settle),
         strict: args.strict,
+        retry: args.retry,
     };
     let report = batch.run(&request, &mut Silent).map_err(|e| e.to_string())?;
     Ok(report.to_json())
@@ -373,6 +382,17 @@ fn summary(report: &Report) -> String {
         100.0 * rates.inside_fmus,
         s.allocations
     );
+    let retried = &report.retried;
+    if let Some(first) = retried.first.first() {
+        let deepest = retried.first.iter().map(|r| r.halvings).max().unwrap_or_default();
+        let _ = writeln!(
+            out,
+            "  {} step(s) failed and were taken again in shorter steps (down to h / 2^{deepest} among the first {}), first from t = {} s",
+            retried.count,
+            retried.first.len(),
+            first.time
+        );
+    }
     for w in &s.warnings {
         let _ = writeln!(
             out,

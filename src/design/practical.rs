@@ -267,6 +267,7 @@ impl Practical {
             record_interval: None,
             settle: None,
             strict: false,
+            retry: 0,
         };
         let report = master::simulate(&request, progress).map_err(|e| e.to_string())?;
         let tracking = report

@@ -14,10 +14,11 @@ use crate::contract::SETTINGS_FILE;
 use crate::model::input_limits::MAX_INPUT_FILE_BYTES;
 use crate::xml_tree::parse_xml;
 use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::fmi2::instance::{CoSimulation, Common, FmuState, InstanceCS};
 use fmi::fmi2::{Fmi2Error, Fmi2Res};
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{Fmi3Error, Fmi3Model, Fmi3Res};
+use fmi::traits::FmiStatus;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -34,6 +35,9 @@ pub enum Returned {
 pub struct CallError {
     pub call: &'static str,
     pub status: &'static str,
+    /// Discard or Error: the instance may still be set to a state saved before the call
+    /// (after Fatal, or a platform mismatch, nothing may be called but free).
+    pub recoverable: bool,
 }
 
 pub type CallResult = Result<Returned, CallError>;
@@ -90,6 +94,9 @@ pub struct Component {
     // Declared before the import, so that the instance is freed before the extracted
     // FMU is deleted.
     instance: Instance,
+    /// The one FMU state this component keeps (`save_state`), made at the first save and
+    /// overwritten by the next: the `fmi` crate frees a state only with its instance.
+    saved_state: Option<FmuState>,
     _fmu: Arc<Fmu>,
     /// The component's slot in the log capture (FMI 3.0's callback does not name it).
     log_slot: usize,
@@ -131,22 +138,32 @@ fn read_description(directory: &Path, at: &str) -> Result<String, String> {
 }
 
 fn fmi2_status(call: &'static str, status: Fmi2Error) -> CallError {
+    let recoverable = matches!(status, Fmi2Error::Discard | Fmi2Error::Error);
     let status = match status {
         Fmi2Error::Discard => "fmi2Discard",
         Fmi2Error::Error => "fmi2Error",
         Fmi2Error::Fatal => "fmi2Fatal",
         Fmi2Error::TypesPlatformMismatch(_) => "a types-platform mismatch",
     };
-    CallError { call, status }
+    CallError {
+        call,
+        status,
+        recoverable,
+    }
 }
 
 fn fmi3_status(call: &'static str, status: Fmi3Error) -> CallError {
+    let recoverable = matches!(status, Fmi3Error::Discard | Fmi3Error::Error);
     let status = match status {
         Fmi3Error::Discard => "fmi3Discard",
         Fmi3Error::Error => "fmi3Error",
         Fmi3Error::Fatal => "fmi3Fatal",
     };
-    CallError { call, status }
+    CallError {
+        call,
+        status,
+        recoverable,
+    }
 }
 
 fn fmi2_returned(result: Result<Fmi2Res, Fmi2Error>, call: &'static str) -> CallResult {
@@ -240,6 +257,7 @@ impl Component {
             directory: fmu.directory.clone(),
             calls,
             instance,
+            saved_state: None,
             _fmu: Arc::clone(fmu),
             log_slot,
         })
@@ -334,10 +352,48 @@ impl Component {
                     Err(Fmi3Failure::Terminate) => Err(CallError {
                         call: "fmi3DoStep",
                         status: "terminateSimulation = true",
+                        recoverable: false,
                     }),
                 }
             }
         }
+    }
+
+    /// Why this component's state cannot be saved and restored, if it cannot.
+    pub fn why_no_saved_state(&self) -> Option<String> {
+        let name = &self.name;
+        match &self.instance {
+            Instance::Fmi3(_) => Some(format!(
+                "component '{name}' is an FMI 3.0 FMU, and the fmi crate (0.8) this master imports FMUs with has no fmi3GetFMUState and fmi3SetFMUState: use its FMI 2.0 version"
+            )),
+            Instance::Fmi2(_) if !self.model.can_get_and_set_state => Some(format!(
+                "component '{name}' does not declare canGetAndSetFMUstate=\"true\" in its modelDescription.xml, so its state cannot be saved and restored"
+            )),
+            Instance::Fmi2(_) => None,
+        }
+    }
+
+    /// Saves the instance's state (fmi2GetFMUstate), over the one saved before.
+    pub fn save_state(&mut self) -> CallResult {
+        let call = "fmi2GetFMUstate";
+        let Instance::Fmi2(instance) = &mut self.instance else {
+            unreachable!("`why_no_saved_state` refuses FMI 3.0 components");
+        };
+        match &self.saved_state {
+            Some(state) => fmi2_returned(instance.update_fmu_state(state).ok(), call),
+            None => {
+                self.saved_state = Some(instance.get_fmu_state().map_err(|e| fmi2_status(call, e))?);
+                Ok(Returned::Ok)
+            }
+        }
+    }
+
+    /// Sets the instance to the state `save_state` saved last (fmi2SetFMUstate).
+    pub fn restore_state(&mut self) -> CallResult {
+        let (Instance::Fmi2(instance), Some(state)) = (&mut self.instance, &self.saved_state) else {
+            unreachable!("a state is restored only after it was saved");
+        };
+        fmi2_returned(instance.set_fmu_state(state).ok(), "fmi2SetFMUstate")
     }
 
     /// Back to the state after instantiation, for another run.

@@ -21,6 +21,7 @@ mod parameters;
 mod plot;
 mod plot_panel;
 mod recorder;
+mod rollback;
 mod run;
 mod summary;
 mod system;
@@ -32,6 +33,7 @@ mod wiring;
 pub use batch::{Batch, BatchRun, result_line};
 pub use plot::{Figure, PlotColumns, plot};
 pub use recorder::Recorder;
+pub use rollback::{RetriedStep, RetriedSteps};
 pub use run::{Failure, Scheme, Statistics};
 pub use summary::Rates;
 pub use system::{LoadedSystem, load_system};
@@ -43,6 +45,7 @@ use crate::ssp::{ClosedLoop, Role};
 use component::Component;
 use drive_check::StepLimitMemo;
 use exchange::Exchange;
+use rollback::Rollback;
 use std::path::Path;
 use tracking::{Probe, role_variables};
 
@@ -65,6 +68,10 @@ pub struct Request<'a> {
     pub settle: Option<f64>,
     /// Refuse to run drive gains past the separate pair's step limit (else a warning).
     pub strict: bool,
+    /// Take a step that fails (Discard or Error, or an output not finite) again as two
+    /// of half the length, each again so, up to this many halvings (0: a failed step
+    /// ends the run). Every FMU must be FMI 2.0 and declare canGetAndSetFMUstate.
+    pub retry: u32,
 }
 
 pub struct Report {
@@ -77,6 +84,8 @@ pub struct Report {
     pub order: Vec<String>,
     pub broken_loops: Vec<String>,
     pub statistics: Statistics,
+    /// The steps that failed and were taken again in shorter steps (`--retry`).
+    pub retried: RetriedSteps,
     pub tracking: Option<Tracking>,
     pub recorder: Option<Recorder>,
     pub plot_columns: Option<PlotColumns>,
@@ -188,6 +197,11 @@ fn run_instances(
     progress: &mut dyn Progress,
 ) -> Result<Report, SimulateError> {
     let at = request.system.display().to_string();
+    if request.retry > 0
+        && let Some(why) = rollback::refusal(components, request.retry)
+    {
+        return Err(SimulateError::Usage(why));
+    }
     let experiment = system.description.experiment;
     let step = positive(
         request.step.or(experiment.step_size).ok_or_else(|| {
@@ -317,6 +331,14 @@ fn run_instances(
     };
     let robot = robot_resources(closed_loop, components);
     let timing = run::Timing { start, step, steps };
+    let mut rollback = match request.retry {
+        0 => None,
+        halvings => Some(Rollback::new(components, &exchange, halvings)?),
+    };
+    let (order, scheme, grid) = (&wiring.order, request.scheme, &timing);
+    let mut retrying = rollback
+        .as_mut()
+        .map(|rollback| move |master: &mut run::Master, k| rollback.advance(master, order, scheme, grid, k));
     let mut observe = |t: f64, x: &Exchange| {
         if let Some(tracking) = &mut tracking {
             tracking.observe(t, x);
@@ -331,9 +353,11 @@ fn run_instances(
         &mut exchange,
         request.scheme,
         &timing,
+        retrying.as_mut().map(|r| r as &mut run::RetryingStep),
         progress,
         &mut observe,
     );
+    let retried = rollback.map(Rollback::into_retried).unwrap_or_default();
     if failure.is_none() {
         for c in components.iter_mut() {
             c.terminate();
@@ -348,6 +372,7 @@ fn run_instances(
         order: wiring.order.iter().map(|&c| components[c].name.clone()).collect(),
         broken_loops: wiring.broken_loops,
         statistics,
+        retried,
         tracking,
         recorder,
         plot_columns,

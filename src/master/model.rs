@@ -39,6 +39,9 @@ pub struct Model {
     pub units: Vec<UnitDefinition>,
     /// A robofmu FMU's export settings (what it is, for which robot).
     pub settings: Option<ExportSettings>,
+    /// Whether its Co-Simulation interface declares that its state can be saved and
+    /// restored (FMI 2.0's canGetAndSetFMUstate, FMI 3.0's canGetAndSetFMUState).
+    pub can_get_and_set_state: bool,
 }
 
 impl Model {
@@ -49,11 +52,14 @@ impl Model {
             .enumerate()
             .map(|(k, v)| (v.name.clone(), k))
             .collect();
+        let co_simulation = root.child("CoSimulation");
+        let declares = |flag: &str| co_simulation.and_then(|c| c.attribute(flag)) == Some("true");
         Ok(Model {
             variables,
             by_name,
             units: read_unit_definitions(root, &format!("{at}: modelDescription.xml"))?,
             settings: None,
+            can_get_and_set_state: declares("canGetAndSetFMUstate") || declares("canGetAndSetFMUState"),
         })
     }
 

@@ -8,7 +8,8 @@
 //!
 //! then the point is observed, every component steps to t_k + h, and every output
 //! is read. Nothing is allocated in the loop; every status worse than a warning and
-//! every output that is not finite ends the run.
+//! every output that is not finite ends the run, unless `rollback` takes the step again
+//! in shorter steps.
 
 use super::allocation_count::allocations;
 use super::component::{CallError, Component, Returned};
@@ -58,6 +59,9 @@ pub struct Failure {
     pub what: String,
     /// The component's last log lines.
     pub log: Vec<String>,
+    /// Whether the FMUs may still be set to a state saved before (the call returned
+    /// Discard or Error, or an output was not finite), as a retried step needs.
+    pub restorable: bool,
 }
 
 impl std::fmt::Display for Failure {
@@ -100,6 +104,10 @@ pub struct Statistics {
     pub warnings: Vec<Warning>,
 }
 
+/// A grid step `k` from its connected communication point that, when it fails, is taken
+/// again in shorter steps (`rollback`).
+pub(super) type RetryingStep<'r> = dyn FnMut(&mut Master<'_>, usize) -> Result<(), Failure> + 'r;
+
 /// What timing one call adds to the time measured inside it: one clock read.
 fn clock_cost() -> Duration {
     let reads = 1000;
@@ -111,9 +119,9 @@ fn clock_cost() -> Duration {
 }
 
 /// The master's state between calls.
-struct Master<'a> {
-    components: &'a mut [Component],
-    exchange: &'a mut Exchange,
+pub(super) struct Master<'a> {
+    pub(super) components: &'a mut [Component],
+    pub(super) exchange: &'a mut Exchange,
     statistics: Statistics,
     timed: bool,
     inside: Duration,
@@ -121,7 +129,7 @@ struct Master<'a> {
 }
 
 impl Master<'_> {
-    fn failure(&self, c: usize, call: &'static str, time: f64, what: String) -> Failure {
+    fn failure(&self, c: usize, call: &'static str, time: f64, what: String, restorable: bool) -> Failure {
         let component = self.components[c].name.clone();
         Failure {
             log: last_lines(&component),
@@ -129,6 +137,7 @@ impl Master<'_> {
             call,
             time,
             what,
+            restorable,
         }
     }
 
@@ -167,8 +176,13 @@ impl Master<'_> {
                 name,
                 time,
                 "returned fmi2Pending, which this master does not wait for".into(),
+                false,
             )),
-            Err(CallError { call, status }) => Err(self.failure(c, call, time, format!("returned {status}"))),
+            Err(CallError {
+                call,
+                status,
+                recoverable,
+            }) => Err(self.failure(c, call, time, format!("returned {status}"), recoverable)),
         }
     }
 
@@ -194,7 +208,7 @@ impl Master<'_> {
 
     /// Runs one FMU call (`name` for messages), timed on timed steps.
     #[inline]
-    fn call(
+    pub(super) fn call(
         &mut self,
         c: usize,
         time: f64,
@@ -250,7 +264,7 @@ impl Master<'_> {
                 "output '{}' is {}",
                 self.components[c].model.variables[k].name, self.exchange.outputs[slot]
             );
-            return Err(self.failure(c, self.components[c].calls.get_real, time, what));
+            return Err(self.failure(c, self.components[c].calls.get_real, time, what, true));
         }
         Ok(())
     }
@@ -273,17 +287,53 @@ impl Master<'_> {
         }
         Ok(())
     }
+
+    /// Connects the communication point at `time`: with `sweep` as Gauss-Seidel does, else
+    /// every component from the outputs read after the previous step (Jacobi); then the
+    /// extras are read.
+    pub(super) fn communication_point(
+        &mut self,
+        order: &[usize],
+        sweep: bool,
+        time: f64,
+    ) -> Result<(), Failure> {
+        if sweep {
+            self.sweep(order, time)?;
+        } else {
+            for c in 0..self.components.len() {
+                self.set_inputs(c, time)?;
+            }
+        }
+        for c in 0..self.components.len() {
+            self.get_extras(c, time)?;
+        }
+        Ok(())
+    }
+
+    /// Steps every component from `time` by `h`, then reads the outputs a step changes.
+    pub(super) fn advance(&mut self, time: f64, h: f64) -> Result<(), Failure> {
+        for c in 0..self.components.len() {
+            let name = self.components[c].calls.do_step;
+            self.call(c, time, name, |component, _| component.do_step(time, h))?;
+        }
+        for c in 0..self.components.len() {
+            self.get_outputs(c, time + h, |p| p.after_step.clone())?;
+        }
+        Ok(())
+    }
 }
 
 /// Runs the loop from `timing.start` for `timing.steps` steps; `observe` sees every
-/// communication point. The components must be initialized. Returns the statistics
-/// and, when the run ended early, why.
+/// communication point. The components must be initialized. With `retrying`, every
+/// step is taken by it instead. Returns the statistics and, when the run ended early, why.
+#[allow(clippy::too_many_arguments)]
 pub fn run(
     components: &mut [Component],
     wiring: &Wiring,
     exchange: &mut Exchange,
     scheme: Scheme,
     timing: &Timing,
+    mut retrying: Option<&mut RetryingStep>,
     progress: &mut dyn Progress,
     observe: &mut dyn FnMut(f64, &Exchange),
 ) -> (Statistics, Option<Failure>) {
@@ -317,19 +367,7 @@ pub fn run(
         master.timed = k % TIMED_EVERY == 0;
         let step_started = master.timed.then(Instant::now);
         timed_steps += master.timed as u32;
-        let point = (|| -> Result<(), Failure> {
-            if k == 0 || scheme == Scheme::GaussSeidel {
-                master.sweep(&wiring.order, t)?;
-            } else {
-                for c in 0..count {
-                    master.set_inputs(c, t)?;
-                }
-            }
-            for c in 0..count {
-                master.get_extras(c, t)?;
-            }
-            Ok(())
-        })();
+        let point = master.communication_point(&wiring.order, k == 0 || scheme == Scheme::GaussSeidel, t);
         if let Err(failure) = point {
             outcome = Err(failure);
             break;
@@ -339,16 +377,10 @@ pub fn run(
         if k == timing.steps {
             break;
         }
-        let step = (|| -> Result<(), Failure> {
-            for c in 0..count {
-                let name = master.components[c].calls.do_step;
-                master.call(c, t, name, |component, _| component.do_step(t, timing.step))?;
-            }
-            for c in 0..count {
-                master.get_outputs(c, t + timing.step, |p| p.after_step.clone())?;
-            }
-            Ok(())
-        })();
+        let step = match retrying.as_deref_mut() {
+            None => master.advance(t, timing.step),
+            Some(retrying) => retrying(&mut master, k),
+        };
         if let Some(step_started) = step_started {
             timed_wall += step_started.elapsed();
         }

@@ -52,6 +52,10 @@ impl Report {
             "steps_per_second": rates.steps_per_second,
             "inside_fmus_share": rates.inside_fmus,
             "allocations_in_loop": s.allocations,
+            "retried_steps": {
+                "count": self.retried.count,
+                "first": self.retried.first.iter().map(|r| json!({"time": r.time, "halvings": r.halvings})).collect::<Vec<_>>(),
+            },
             "warnings": s.warnings.iter().map(|w| json!({
                 "component": w.component, "call": w.call, "time": w.time, "count": w.count, "log": w.log,
             })).collect::<Vec<_>>(),

@@ -13,6 +13,7 @@ use rand::{RngExt, SeedableRng};
 use robofmu::Robot;
 use robofmu::design::{ExportPlan, ExportRequest, RobotSource};
 use robofmu::kinematics::TaskSpace;
+use robofmu::master::{Request, Scheme};
 use robofmu::package::{FmiVersion, linux_library};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -132,6 +133,24 @@ pub fn relative_error<'a>(
         .map(|(x, y)| (x - y).abs())
         .fold(0.0, f64::max)
         / scale
+}
+
+/// A Gauss-Seidel run of `system` to `stop` with `settings` (`COMPONENT.VARIABLE=VALUE`)
+/// at the system's step, every point recorded, a failed step ending the run.
+pub fn recording_request<'a>(system: &'a Path, stop: f64, settings: &'a [String]) -> Request<'a> {
+    Request {
+        system,
+        scheme: Scheme::GaussSeidel,
+        step: None,
+        stop: Some(stop),
+        design: None,
+        settings,
+        record_every: Some(1),
+        record_interval: None,
+        settle: None,
+        strict: false,
+        retry: 0,
+    }
 }
 
 /// Exports the closed loop of `urdf` (a path in the repository; None: the embedded PUMA
