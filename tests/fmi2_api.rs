@@ -231,6 +231,52 @@ fn state_round_trip(unit: UnitKind, input: &str, gamma: Option<f64>) {
     let _ = robot;
 }
 
+/// The PUMA 560 with its drive trains' friction, whose RK4 substep depends on M(q).
+fn puma_with_friction(unit: UnitKind, tag: &str) -> (Robot, Unpacked) {
+    let text = std::fs::read_to_string(repo_path("robots/puma560.urdf")).unwrap();
+    let mut robot = Robot::from_urdf_str(&text, None).unwrap();
+    let drives = std::fs::read_to_string(repo_path("robots/puma560.drives.toml")).unwrap();
+    robot.apply_drive_file(&drives).unwrap();
+    let fmu = Unpacked::export(&robot, &text, unit, TaskSpace::Position, tag);
+    (robot, fmu)
+}
+
+#[test]
+fn a_restored_state_keeps_the_friction_substep_of_the_run_it_was_saved_from() {
+    let (robot, fmu) = puma_with_friction(UnitKind::Manipulator, "friction-substep");
+    let substep = [fmu.vr("friction_substep")];
+    let started_at = |q0: [f64; 6]| {
+        let slave = fmu.instantiate("substep");
+        assert_eq!(slave.set(&vrs(&fmu, "q0", 6), &q0), Status::Ok);
+        slave.initialize(0.0);
+        slave
+    };
+    let saved = started_at([0.0, 0.8, -2.8, 0.2, -0.7, 0.3]);
+    let other = started_at([0.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    let (from_saved, from_other) = (saved.get_vec(&substep)[0], other.get_vec(&substep)[0]);
+    assert!(
+        from_saved.is_finite() && from_saved != from_other,
+        "{from_saved} vs {from_other}"
+    );
+    // Falling without torque, away from q0: M(q) and its substep change, the run's does not.
+    for k in 0..300 {
+        assert!(saved.step(k as f64 * 1e-3, 1e-3) <= Status::Warning);
+    }
+    let q = saved.get_vec(&vrs(&fmu, "q", 6));
+    let mut ws = Workspace::new(&robot);
+    let at_q = robofmu::fmus::friction_substep(&robot, &mut ws, &q).unwrap();
+    assert!(at_q != from_saved, "the fall did not change the substep: {at_q}");
+    assert_eq!(saved.get_vec(&substep)[0].to_bits(), from_saved.to_bits());
+    let mut state: FmuState = std::ptr::null_mut();
+    // SAFETY: a valid state slot; the state goes to another instance of the same FMU.
+    unsafe {
+        assert_eq!(fmi2GetFMUstate(saved.c, &mut state), Status::Ok);
+        assert_eq!(fmi2SetFMUstate(other.c, state), Status::Ok);
+        fmi2FreeFMUstate(saved.c, &mut state);
+    }
+    assert_eq!(other.get_vec(&substep)[0].to_bits(), from_saved.to_bits());
+}
+
 #[test]
 fn two_instances_are_independent() {
     let (_, fmu) = cicese(UnitKind::Manipulator, "two");

@@ -100,6 +100,7 @@ def spec_variables(kind, n, task):
     elif kind in ("Manipulator", "DrivenManipulator"):
         if kind == "Manipulator":
             joint_vector("tau", "input", "continuous", "N.m")
+            table["friction_substep"] = ("Real", "local", "discrete", "s")
         else:
             pi_law(joint_vector)
             table["tolerance"] = ("Real", "parameter", "fixed", None)

@@ -106,3 +106,5 @@ pub const TOLERANCE: Signal = signal("tolerance", Parameter, Fixed, Scalar, NoUn
     "local error tolerance of an internal ROS2 step, relative to 1 + |y| (0: fixed steps of max_step)");
 pub const NEXT_SUBSTEP: Signal = signal("next_substep", Local, Continuous, Scalar, Si("s"),
     "the internal step the next communication step starts with");
+pub const FRICTION_SUBSTEP: Signal = signal("friction_substep", Local, Discrete, Scalar, Si("s"),
+    "the largest RK4 step that damps the friction, from M(q) at initialization (inf: no friction)");

@@ -1,7 +1,9 @@
 use super::plant_state::PlantState;
 use super::rosenbrock::{JointForces, Ros2, StepControl};
 use super::{Log, Unit};
-use crate::contract::signals::{LIMIT_INPUT_TORQUE, MAX_RK4_STEP, NEXT_SUBSTEP, TAU, TOLERANCE};
+use crate::contract::signals::{
+    FRICTION_SUBSTEP, LIMIT_INPUT_TORQUE, MAX_RK4_STEP, NEXT_SUBSTEP, TAU, TOLERANCE,
+};
 use crate::contract::{LoopParameters, Signal, TableBuilder, Values, VariableTable};
 use crate::decompositions::{NotConverged, symmetric_eigenvalues};
 use crate::dynamics::{aba, crba};
@@ -30,8 +32,9 @@ pub struct Manipulator {
     tau: Range<usize>,
     plant: PlantState,
     stages: RungeKutta,
-    /// The largest RK4 substep the friction allows (s); infinite without friction.
-    friction_substep: f64,
+    /// The largest RK4 substep the friction allows (s); infinite without friction. A value
+    /// of the FMU's state, so that a restored state steps as the run it was saved from.
+    friction_substep: usize,
     tolerance: usize,
     next_substep: usize,
     stiff: Ros2,
@@ -57,6 +60,8 @@ impl Manipulator {
         let plant = PlantState::declare(&mut t, defaults, &LIMIT_INPUT_TORQUE, &MAX_RK4_STEP, 1e-3);
         let tolerance = t.real(&STIFF_TOLERANCE, DEFAULT_TOLERANCE);
         let next_substep = t.real(&NEXT_SUBSTEP, 1e-3);
+        let friction_substep = t.real(&FRICTION_SUBSTEP, f64::INFINITY);
+        t.allow_infinity(&(friction_substep..friction_substep + 1));
         let table = t.finish();
         let zeros = || DVector::zeros(n);
         let stages = RungeKutta {
@@ -75,7 +80,7 @@ impl Manipulator {
             tau,
             plant,
             stages,
-            friction_substep: f64::INFINITY,
+            friction_substep,
             tolerance,
             next_substep,
             stiff: Ros2::new(n, false),
@@ -141,20 +146,30 @@ impl Unit for Manipulator {
                 "tolerance = {tolerance} must be finite and >= 0 (0: fixed steps of max_step)"
             ));
         }
+        // Only a crafted FMU state can hold another value.
+        let substep = v.reals[self.friction_substep];
+        if substep.is_nan() || substep <= 0.0 {
+            return Err(format!(
+                "friction_substep = {substep} must be > 0 (inf: no friction)"
+            ));
+        }
         self.plant.check(v)
     }
 
+    /// The substep at the start q (an eigendecomposition, once).
     fn initialize(&mut self, v: &mut Values, time: f64, log: &mut dyn Log) -> Result<(), String> {
         self.plant.initialize(&mut self.robot, v, time, log);
-        self.apply_parameters(v)
+        self.apply_parameters(v)?;
+        let q = v.reals[self.plant.q.clone()].to_vec();
+        v.reals[self.friction_substep] = friction_substep(&self.robot, &mut self.ws, &q)
+            .map_err(|error| format!("the RK4 substep that damps the friction at q = {q:?}: {error}"))?;
+        Ok(())
     }
 
-    /// At initialization and restore only: the substep takes an eigendecomposition.
+    /// At initialization and restore: the robot follows the parameters (a restored state
+    /// keeps its own friction substep).
     fn apply_parameters(&mut self, v: &Values) -> Result<(), String> {
         self.plant.apply(&mut self.robot, v);
-        let q = v.reals[self.plant.q.clone()].to_vec();
-        self.friction_substep = friction_substep(&self.robot, &mut self.ws, &q)
-            .map_err(|error| format!("the RK4 substep that damps the friction at q = {q:?}: {error}"))?;
         Ok(())
     }
 
@@ -166,7 +181,7 @@ impl Unit for Manipulator {
         for i in 0..self.stages.tau.len() {
             self.stages.tau[i] = self.plant.limit.apply(v, i, v.reals[tau + i]);
         }
-        if self.friction_substep >= v.reals[self.plant.max_step] {
+        if v.reals[self.friction_substep] >= v.reals[self.plant.max_step] {
             self.runge_kutta(v, h)?;
         } else {
             self.rosenbrock(v, time, h)?;
@@ -178,7 +193,7 @@ impl Unit for Manipulator {
 impl Manipulator {
     /// RK4 substeps of at most max_step, with the torque in `stages.tau`.
     fn runge_kutta(&mut self, v: &mut Values, h: f64) -> Result<(), String> {
-        let (substeps, dt) = self.plant.substeps(v, h, self.friction_substep)?;
+        let (substeps, dt) = self.plant.substeps(v, h, v.reals[self.friction_substep])?;
         let (robot, ws, plant) = (&self.robot, &mut self.ws, &self.plant);
         let s = &mut self.stages;
         for _ in 0..substeps {
