@@ -45,6 +45,11 @@ impl DriveTrain {
     /// The friction torque tau_f(qd) the joint loses at speed `qd`.
     #[inline]
     pub fn friction(&self, qd: f64) -> f64 {
+        // Most joints of most robots have no Coulomb friction: no tanh for them (a tenth of
+        // a 2-joint arm's step).
+        if self.coulomb == 0.0 {
+            return self.viscous * qd;
+        }
         // libm's tanh, not the host's: the same bits from the Linux, Windows and macOS builds.
         self.viscous * qd + self.coulomb * libm::tanh(qd / self.coulomb_width)
     }
@@ -52,6 +57,9 @@ impl DriveTrain {
     /// d tau_f / d qd: the friction's damping at speed `qd`.
     #[inline]
     pub fn friction_slope(&self, qd: f64) -> f64 {
+        if self.coulomb == 0.0 {
+            return self.viscous;
+        }
         let t = libm::tanh(qd / self.coulomb_width);
         self.viscous + self.coulomb / self.coulomb_width * (1.0 - t * t)
     }
