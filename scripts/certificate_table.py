@@ -116,7 +116,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
     rows = []
     # The table of section 9.1 is of the rigid cases, as the paper's procedure has them.
-    for case in (c for c in CASES if "--drives" not in CASES[c]["extra"] or "none" in CASES[c]["extra"]):
+    for case in (c for c in CASES if CASES[c]["extra"] in ((), ("--drives", "none"))):
         for c in TARGETS:
             certified = certified_gamma(case, c)
             observed = smallest_observed_gamma(case, c, guess=certified / 3)

@@ -14,7 +14,6 @@ use robofmu::control::trajectory::Trajectory;
 use robofmu::dynamics::coriolis_matrix;
 use robofmu::kinematics::{TaskKinematics, jacobian_derivatives};
 use robofmu::progress::Silent;
-use robofmu::tuning::Sampling;
 use robofmu::tuning::certificate::comparison::{
     comparison_solution, leading_minors, least_invariant_box, perron_pair, perron_settling_time,
     settling_time,
@@ -24,6 +23,7 @@ use robofmu::tuning::certificate::{
     CertificateProblem, ETA, GainPattern, IdealMotion, NullSpace, TORQUE_MARGIN, certificate_bounds, certify,
     gamma_for_target, threshold_gamma,
 };
+use robofmu::tuning::{RegionError, Sampling};
 use tuning_cases::{Case, case};
 
 /// The tube of every case here.
@@ -73,6 +73,11 @@ fn ur5() -> Case {
 
 impl Case {
     fn certificate_bounds(&self, task_gain: f64) -> CertificateBounds {
+        self.pattern_bounds(task_gain, &[]).unwrap()
+    }
+
+    /// The bounds for drive gains in `pattern` (empty: equal gains).
+    fn pattern_bounds(&self, task_gain: f64, pattern: &[f64]) -> Result<CertificateBounds, RegionError> {
         let problem = CertificateProblem {
             robot: &self.robot,
             space: self.space,
@@ -81,8 +86,9 @@ impl Case {
             tube_radius: self.tube,
             task_gain,
             free_joint_radius: 0.02,
+            drive_pattern: pattern.to_vec(),
         };
-        certificate_bounds(&problem, &LIGHT, &mut Silent).unwrap()
+        certificate_bounds(&problem, &LIGHT, &mut Silent)
     }
 
     /// Region points (t, q) at random instants and tube offsets.
@@ -373,7 +379,7 @@ fn torque_is_quadratic_in_the_task_error_and_its_figures_bound_it() {
         let (robot, n, m) = (&case.robot, case.robot.dof(), case.space.dim());
         let mut ws = Workspace::new(robot);
         let mut motion = IdealMotion::new(case.space, robot, 5.0);
-        let mut evaluator = CertificateFigureEvaluator::new(case.space, robot, 5.0, &[]);
+        let mut evaluator = CertificateFigureEvaluator::new(case.space, robot, 5.0, &[], &[]);
         for (t, q) in case.region_points(4, 4) {
             let figures = evaluator
                 .evaluate(robot, &mut ws, &case.trajectory, t, &q)
@@ -411,7 +417,117 @@ fn pattern(kp: f64, n: usize) -> GainPattern {
         kp: vec![kp; n],
         alpha: 2.0,
         task_gain: 5.0,
+        proportional: false,
     }
+}
+
+#[test]
+fn a_drive_pattern_of_ones_changes_no_bound_and_a_bad_one_is_refused() {
+    let case = cicese();
+    let plain = case.certificate_bounds(5.0);
+    let ones = case.pattern_bounds(5.0, &[3.0, 3.0]).unwrap();
+    assert_eq!(ones.drive_pattern, vec![1.0, 1.0]);
+    for bound in Bound::ALL {
+        assert_eq!(plain.value(bound), ones.value(bound), "{}", bound.symbol());
+    }
+    let pairs = [
+        (Bound::PatternNominalTorque, Bound::NominalTorque),
+        (Bound::PatternTorqueGain, Bound::TorqueGain),
+        (Bound::PatternTorqueQuadratic, Bound::TorqueQuadratic),
+    ];
+    for (weighted, plain_bound) in pairs {
+        assert_eq!(plain.value(weighted), plain.value(plain_bound));
+    }
+    for bad in [vec![1.0], vec![1.0, 0.0], vec![1.0, f64::NAN]] {
+        let error = case.pattern_bounds(5.0, &bad).unwrap_err();
+        assert!(matches!(error, RegionError::DrivePattern { .. }), "{error}");
+    }
+}
+
+#[test]
+fn pattern_bounds_are_the_weighted_torques_and_gravity_rates() {
+    let case = cicese();
+    let pattern = [4.0, 1.0];
+    let mut plain = CertificateFigureEvaluator::new(case.space, &case.robot, 5.0, &[], &[]);
+    let mut weighted = CertificateFigureEvaluator::new(case.space, &case.robot, 5.0, &[], &pattern);
+    let mut ws = Workspace::new(&case.robot);
+    for (t, q) in case.region_points(5, 11) {
+        let a = plain
+            .evaluate(&case.robot, &mut ws, &case.trajectory, t, &q)
+            .unwrap();
+        let b = weighted
+            .evaluate(&case.robot, &mut ws, &case.trajectory, t, &q)
+            .unwrap();
+        let mut motion = IdealMotion::new(case.space, &case.robot, 5.0);
+        motion.at(&case.robot, &mut ws, &case.trajectory, t, &q).unwrap();
+        let p0 = motion.torque(&case.robot, &mut ws, &DVector::zeros(2));
+        let scaled = DVector::from_fn(2, |i, _| p0[i] / pattern[i]);
+        let close = |x: f64, y: f64| (x - y).abs() <= 1e-12 * y.abs().max(1e-300);
+        assert!(close(b[Bound::PatternNominalTorque], scaled.norm()));
+        assert!(close(
+            b[Bound::NominalTaskTorque],
+            (&motion.jacobian * &scaled).norm()
+        ));
+        // The unweighted figures stay; the weighted ones are at most the plain ones (w_i >= 1).
+        for bound in [
+            Bound::NominalTorque,
+            Bound::TorqueGain,
+            Bound::TorqueQuadratic,
+            Bound::MassMax,
+        ] {
+            assert_eq!(a[bound], b[bound], "{}", bound.symbol());
+        }
+        for bound in [
+            Bound::GravityRate,
+            Bound::NominalGravityRate,
+            Bound::GravityRateGain,
+            Bound::PatternTorqueGain,
+        ] {
+            assert!(b[bound] <= a[bound] * (1.0 + 1e-12), "{}", bound.symbol());
+        }
+    }
+}
+
+#[test]
+fn gains_in_the_pattern_or_above_it_are_certified_and_gains_below_it_refused() {
+    let case = cicese();
+    let bounds = case.pattern_bounds(5.0, &[35.2, 8.8]).unwrap();
+    assert_eq!(bounds.drive_pattern, vec![4.0, 1.0]);
+    let gains = |d: [f64; 2]| CertificateGains {
+        kp: vec![0.0, 0.0],
+        gamma: d.to_vec(),
+        alpha: 2.0,
+        task_gain: 5.0,
+    };
+    let following = certify(&bounds, &gains([40000.0, 10000.0]), 0.01).unwrap();
+    assert!(following.drive.follows_pattern);
+    let above = certify(&bounds, &gains([80000.0, 10000.0]), 0.01).unwrap();
+    assert!(!above.drive.follows_pattern);
+    let error = certify(&bounds, &gains([20000.0, 10000.0]), 0.01).unwrap_err();
+    assert!(
+        matches!(error, CertificateError::BelowPattern { joint: 0, .. }),
+        "{error}"
+    );
+    assert!(error.to_string().contains("at joint 1"), "{error}");
+    // Equal gains' bounds certify the same gains less sharply: the weighted ones see
+    // that the stiffer shoulder carries most of the torque.
+    let equal = certify(&case.certificate_bounds(5.0), &gains([40000.0, 10000.0]), 0.01).unwrap();
+    assert!(
+        following.c_x < equal.c_x / 2.0,
+        "{} vs {}",
+        following.c_x,
+        equal.c_x
+    );
+    // The proportional search keeps the pattern: gamma raises both gains 4:1.
+    let proportional = GainPattern {
+        kp: vec![35.2, 8.8],
+        proportional: true,
+        ..pattern(8.8, 2)
+    };
+    let found = gamma_for_target(&bounds, &proportional, 0.01, 1e-4).unwrap();
+    assert!(found.certificate.drive.follows_pattern && found.certificate.c_x <= 1e-4);
+    let lower = certify(&bounds, &proportional.with_gamma(found.gamma * 0.99), 0.01).unwrap();
+    assert!(lower.c_x > 1e-4, "the target's gamma is the least");
 }
 
 #[test]
@@ -515,7 +631,7 @@ fn friction_bounds_are_the_exact_extremes_at_each_configuration() {
     let n = case.robot.dof();
     let drives: Vec<_> = case.robot.joints.iter().map(|j| j.drive).collect();
     assert!(drives.iter().all(|d| d.viscous > 0.0 && d.coulomb > 0.0));
-    let mut evaluator = CertificateFigureEvaluator::new(case.space, &case.robot, 5.0, &[3, 4, 5]);
+    let mut evaluator = CertificateFigureEvaluator::new(case.space, &case.robot, 5.0, &[3, 4, 5], &[]);
     let mut ws = Workspace::new(&case.robot);
     for (t, q) in case.region_points(5, 3) {
         let figures = evaluator

@@ -409,13 +409,15 @@ def certificate(robofmu):
     def certified(robot, task, trajectory, tube, q0, K, alpha, kp, z0, extra=()):
         args = [robofmu, "certificate", "--robot", ROBOTS_DIR / f"{robot}.urdf", "--task", task,
                 f"--trajectory={trajectory}", f"--tube={tube!r}", f"--q0={format_vector(q0)}", f"--K={K!r}",
-                f"--alpha={alpha!r}", f"--kp={kp!r}", f"--z0={z0!r}", "--json", *extra]
+                f"--alpha={alpha!r}", f"--kp={format_vector(kp) if isinstance(kp, list) else repr(kp)}",
+                f"--z0={z0!r}", "--json", *extra]
 
         def run():
             result = checked_run(args, allowed=(0, 1))
             assert result.stdout, f"`robofmu certificate` printed no JSON:\n{result.stderr}"
             return json.loads(result.stdout)
 
-        return once((robot, task, trajectory, tube, tuple(q0), K, alpha, kp, z0, tuple(extra)), run)
+        key_kp = tuple(kp) if isinstance(kp, list) else kp
+        return once((robot, task, trajectory, tube, tuple(q0), K, alpha, key_kp, z0, tuple(extra)), run)
 
     return certified

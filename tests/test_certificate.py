@@ -31,9 +31,18 @@ from robofmu_scripts.certificate_reference import (
 )
 
 # States checked per case, and the gammas (above each threshold) of the simulated loops.
-STATES = {"cicese": 2000, "puma": 1500, "ur5": 1500, "cicese_friction": 2000}
+STATES = {"cicese": 2000, "puma": 1500, "ur5": 1500, "cicese_friction": 2000, "cicese_pattern": 2000}
+# The common gamma: with --proportional each joint gets kp_i / min kp times it.
 GAMMAS = {"cicese": (400.0, 3000.0, 30000.0), "puma": (500.0, 3000.0, 30000.0), "ur5": (800.0, 3000.0, 30000.0),
-          "cicese_friction": (800.0, 3000.0, 30000.0)}
+          "cicese_friction": (800.0, 3000.0, 30000.0), "cicese_pattern": (400.0, 3000.0, 30000.0)}
+
+
+def joint_gammas(case, gamma):
+    """--gamma for the common gamma of a case."""
+    kp = np.atleast_1d(CASES[case]["kp"])
+    if "--proportional" not in CASES[case]["extra"]:
+        return repr(gamma)
+    return ",".join(repr(float(k / kp.min() * gamma)) for k in kp)
 
 
 @pytest.fixture(scope="module")
@@ -44,7 +53,7 @@ def certified(certificate):
         spec = CASES[case]
         extra = list(spec["extra"])
         for gamma in GAMMAS[case]:
-            extra += ["--gamma", repr(gamma)]
+            extra += ["--gamma", joint_gammas(case, gamma)]
         return certificate(spec["robot"], spec["task"], trajectory_spec(case), TUBE, spec["q0"], K, ALPHA,
                            spec["kp"], Z0, extra)
 
@@ -57,7 +66,8 @@ def test_comparison_system_is_the_docs_formula(certified, case):
     F = bound_values(result)
     for entry in [result["threshold"]] + [r for r in result["at_gains"] if r["holds"]]:
         c = entry["certificate"]
-        A, b, y0, v0, v_row = comparison_system(F, ALPHA, c["d_min"], c["d_max"], c["Xbar"], c["Vbar"], Z0)
+        A, b, y0, v0, v_row = comparison_system(F, ALPHA, c["d_min"], c["d_max"], c["Xbar"], c["Vbar"], Z0,
+                                                c["follows_pattern"])
         np.testing.assert_allclose(c["A"], A, rtol=1e-12)
         np.testing.assert_allclose(c["b"], b, rtol=1e-12)
         np.testing.assert_allclose(c["y0"], y0, rtol=1e-12, atol=1e-300)
@@ -78,6 +88,8 @@ def test_inequalities_hold_at_random_states_of_the_region(certified, case):
     model = Model(case, free, drive_trains(result))
     viscous = model.rob.viscous
     TQ = np.array([joint["TQ"]["value"] for joint in result["joints"]])
+    pattern = np.array(result["drive_pattern"])
+    kp_min = np.min(CASES[case]["kp"])
     TORQUE_MARGIN = result["threshold"]["certificate"]["torque_margin"]
     free_radius = result["null_space"].get("radius", 0.0)
     region = Region(model, CASES[case]["q0"], free_radius)
@@ -94,14 +106,18 @@ def test_inequalities_hold_at_random_states_of_the_region(certified, case):
 
     for k in range(STATES[case]):
         t, q = region.random_point(rng, surface=k % 3 == 0)
-        d = CASES[case]["kp"] + 10 ** rng.uniform(np.log10(30), 5)
+        d = kp_min + 10 ** rng.uniform(np.log10(30), 5)
         alpha = rng.choice([0.5, 1.0, 2.0, 5.0])
-        weights = np.ones(n)
+        weights = pattern.copy()
         if k % 3 == 2:
-            # Per-joint gains d_i = d w_i, min w = 1.
+            # Per-joint gains d_i = d w_i above the bounds' pattern P, min w = 1.
             top = 10 ** rng.uniform(0, 1.5)
-            weights = np.concatenate([[1.0, top], rng.uniform(1.0, top, size=n - 2)])
-            rng.shuffle(weights)
+            factors = np.concatenate([[1.0, top], rng.uniform(1.0, top, size=n - 2)])
+            rng.shuffle(factors)
+            weights = pattern * factors
+            weights /= weights.min()
+            weights = np.maximum(weights, pattern)
+        follows = bool(np.all(np.abs(weights - pattern) <= 1e-12 * pattern))
         Dv = d * weights
         loc = model.local(q)
         J, Jp = loc["J"], loc["Jp"]
@@ -161,9 +177,11 @@ def test_inequalities_hold_at_random_states_of_the_region(certified, case):
         # Section 5: the inequalities, with robofmu's bound values.
         nv = np.linalg.norm(vt)
         check("B1", np.linalg.norm(p), F["P0"] + F["PL"] * X + F["PQ"] * X**2)
-        check("B1'", np.linalg.norm(J @ p), F["JP0"] + F["JPL"] * X + F["JPQ"] * X**2)
-        check("B2", np.linalg.norm(Gq @ vd), F["G0"] + F["GL"] * X)
-        check("B2'", np.linalg.norm(Gq @ vt), F["kG"] * nv)
+        # The bounds marked P are of P^-1 p and P^-1 G (docs/certificate.md, (B1P)).
+        check("B1'", np.linalg.norm(J @ (p / pattern)), F["JP0"] + F["JPL"] * X + F["JPQ"] * X**2)
+        check("B1P", np.linalg.norm(p / pattern), F["P0P"] + F["PLP"] * X + F["PQP"] * X**2)
+        check("B2", np.linalg.norm(Gq @ vd / pattern), F["G0"] + F["GL"] * X)
+        check("B2'", np.linalg.norm(Gq @ vt / pattern), F["kG"] * nv)
         check("B3", np.linalg.norm(dJp_v @ y), (F["DJ0"] + F["kdJp1"] * K * X) * nv)
         check("B4", np.linalg.norm(Jp @ model.K @ J @ vt), F["kJKJ"] * nv)
         check("B5", np.linalg.norm(Minv @ rC),
@@ -179,7 +197,7 @@ def test_inequalities_hold_at_random_states_of_the_region(certified, case):
         # Section 6: each row of (C) on the state's own box, and (V).
         Z = np.linalg.norm(xit)
         E = np.linalg.norm(e / np.sqrt(Dv)) / np.sqrt(d)
-        A, b, _, v0, v_row = comparison_system(F, alpha, d, Dv.max(), X, nv, X)
+        A, b, _, v0, v_row = comparison_system(F, alpha, d, Dv.max(), X, nv, X, follows)
         state = np.array([X, Z, E])
         rhs = A @ state + b
         rates = [xe @ xe_dot / X, xit @ xit_dot / Z, (e / Dv) @ e_dot / (np.linalg.norm(e / np.sqrt(Dv)) * np.sqrt(d))]
@@ -212,7 +230,7 @@ def test_simulated_loop_stays_within_the_certificate(certified, case):
     assert all(r["holds"] for r in result["at_gains"])
     t_end = 2 * PERIOD
     for c in entries:
-        d = CASES[case]["kp"] + np.array(c["gamma"])
+        d = np.asarray(CASES[case]["kp"], float) + np.array(c["gamma"])
         loop = Loop(model, d, ALPHA)
         t, rows = loop.run(loop.start(region), t_end)
         X, Zt, V, drift = rows[:, :4].T

@@ -30,6 +30,9 @@ CASES = {
     "cicese_friction": dict(name="CICESE (planar-xz) with drive trains", robot="cicese_2dof", task="planar-xz",
                             q0=[0.3, 1.6], x0=[-0.56, -0.28], axes=(1, 2), kp=8.8,
                             extra=("--drives", str(FRICTION_DRIVES))),
+    # Per-joint gains in a fixed pattern: the shoulder four times the elbow, gamma raising both in it.
+    "cicese_pattern": dict(name="CICESE (planar-xz), drive gains 4:1", robot="cicese_2dof", task="planar-xz",
+                           q0=[0.3, 1.6], x0=[-0.56, -0.28], axes=(1, 2), kp=[35.2, 8.8], extra=("--proportional",)),
 }
 FD_J = 1e-6  # central differences of J (rad)
 FD_T = 1e-5  # central differences along (1, qd) (s)
@@ -167,15 +170,19 @@ class Region:
         return t, q
 
 
-def comparison_system(F, alpha, d, d_max, Xbar, Vbar, x0):
-    """A, b, y0 and the row (v0, vX, alpha, 1) of (V), as docs/certificate.md section 6 writes them."""
+def comparison_system(F, alpha, d, d_max, Xbar, Vbar, x0, follows=None):
+    """A, b, y0 and the row (v0, vX, alpha, 1) of (V), as docs/certificate.md section 6 writes them;
+    `follows`: D / d_min is the bounds' pattern P (default: equal gains, for bounds without one)."""
     sD = np.sqrt(d_max / d)
+    if follows is None:
+        follows = d_max <= d * (1 + 1e-12)
     PX = F["PL"] + F["PQ"] * Xbar
-    if d_max > d * (1 + 1e-12):
-        JP0, JPX = F["kJ"] * F["P0"], F["kJ"] * PX
-    else:
+    P0P, PXP = F["P0P"], F["PLP"] + F["PQP"] * Xbar
+    if follows:
         JP0, JPX = F["JP0"], F["JPL"] + F["JPQ"] * Xbar
-    v0, vX = F["P0"] / d, PX / d
+    else:
+        JP0, JPX = F["kJ"] * P0P, F["kJ"] * PXP
+    v0, vX = P0P / d, PXP / d
     cM = F["DJ0"] + F["kdJp1"] * K * Xbar + F["kJKJ"] + alpha + F["kG"] / d
     cC = 2 * F["GamV0"] + 2 * F["kGam"] * F["kJpK"] * Xbar + F["kGam"] * Vbar + F["kMB"]
     cE = sD * (cM + cC) + F["PD"] / d

@@ -39,6 +39,11 @@ pub struct CertificateArgs {
     /// A target for the ultimate bound c_x: also the least common gamma that certifies it.
     #[arg(long, value_name = "TARGET")]
     c: Option<f64>,
+    /// gamma raises every joint's gain in proportion to its kp, d_i = kp_i (1 + gamma /
+    /// min kp), instead of adding to each; the bounds then take kp's pattern (sharper for
+    /// unequal kp; a --gamma must keep d_i / d_min >= kp_i / min kp).
+    #[arg(long)]
+    proportional: bool,
     /// For n > m, the box |q_W - q_W(t0)| <= RAD of the joints the task does not move
     /// (whose columns of J vanish, e.g. the PUMA 560's wrist in the position task).
     #[arg(long, value_name = "RAD", default_value_t = FREE_JOINT_BOX)]
@@ -99,6 +104,7 @@ pub fn run(args: &CertificateArgs) -> ExitCode {
             kp,
             alpha: args.alpha,
             task_gain: args.task_gain,
+            proportional: args.proportional,
         },
         gammas,
         z0: args.z0,

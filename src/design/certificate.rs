@@ -106,6 +106,7 @@ impl RegionCertificate {
             tube_radius: tube,
             task_gain: request.pattern.task_gain,
             free_joint_radius: request.free_joint_radius,
+            drive_pattern: request.pattern.drive_pattern(),
         };
         let bounds =
             certificate_bounds(&problem, &CERTIFICATE_SAMPLING, progress).map_err(|e| e.to_string())?;
@@ -139,14 +140,15 @@ impl RegionCertificate {
                 "TQ": extreme_json(torque),
             })).collect::<Vec<_>>(),
             "bounds": extremes,
+            "drive_pattern": bounds.drive_pattern,
             "kp": run.pattern.kp,
             "alpha": run.pattern.alpha,
             "z0": run.z0,
-            "threshold": searched_json(n, &run.threshold),
+            "threshold": searched_json(&run.pattern, &run.threshold),
             "at_gains": run.at_gains.iter().map(|(gains, result)| result_json(&gains.gamma, result)).collect::<Vec<_>>(),
             "target": run.target.as_ref().map(|(c, result)| {
                 let mut out = json!({"c": c});
-                merge(&mut out, searched_json(n, result));
+                merge(&mut out, searched_json(&run.pattern, result));
                 out
             }),
         })
@@ -172,6 +174,7 @@ fn one_certificate_json(gamma: &[f64], c: &Certificate) -> Value {
         "gamma": gamma,
         "d_min": c.drive.d_min,
         "d_max": c.drive.d_max,
+        "follows_pattern": c.drive.follows_pattern,
         "s_D": c.drive.spread(),
         "A": matrix_json(&s.a),
         "b": vector_json(&s.b),
@@ -216,11 +219,11 @@ fn result_json(gamma: &[f64], result: &Result<Certificate, CertificateError>) ->
     }
 }
 
-fn searched_json(n: usize, result: &Result<CertifiedGamma, CertificateError>) -> Value {
+fn searched_json(pattern: &GainPattern, result: &Result<CertifiedGamma, CertificateError>) -> Value {
     match result {
         Ok(found) => json!({
             "gamma": found.gamma,
-            "certificate": one_certificate_json(&vec![found.gamma; n], &found.certificate),
+            "certificate": one_certificate_json(&pattern.with_gamma(found.gamma).gamma, &found.certificate),
         }),
         Err(e) => json!({"gamma": Value::Null, "error": e.to_string()}),
     }

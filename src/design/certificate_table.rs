@@ -187,7 +187,10 @@ impl RegionCertificate {
                 .iter()
                 .map(|(gains, result)| (gains.gamma.clone(), result.clone()))
                 .collect(),
-            Ok(found) => vec![(vec![found.gamma; n], Ok(found.certificate.clone()))],
+            Ok(found) => vec![(
+                run.pattern.with_gamma(found.gamma).gamma,
+                Ok(found.certificate.clone()),
+            )],
             Err(_) => Vec::new(),
         };
         for (gamma, result) in shown {

@@ -56,6 +56,7 @@ pub fn paper_certificate(
             kp: vec![d.gains.kp; n],
             alpha: d.alpha,
             task_gain: d.gains.task_gain,
+            proportional: false,
         },
         gammas: vec![vec![d.gamma; n]],
         z0,

@@ -181,6 +181,7 @@ pub fn practical(
             kp: gains.kp.clone(),
             alpha,
             task_gain,
+            proportional: false,
         },
         gammas: vec![vec![0.0; n]],
         z0,

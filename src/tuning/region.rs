@@ -55,11 +55,17 @@ pub enum RegionError {
         figure: &'static str,
         error: Box<NotConverged>,
     },
+    /// A drive gains' pattern without one finite value > 0 per joint.
+    DrivePattern { pattern: Vec<f64>, joints: usize },
 }
 
 impl fmt::Display for RegionError {
     fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
         match self {
+            RegionError::DrivePattern { pattern, joints } => write!(
+                f,
+                "the drive pattern {pattern:?} must have one finite value > 0 per joint ({joints})"
+            ),
             RegionError::StartUnreachable { q0, error } => write!(
                 f,
                 "the trajectory's start is not reached from q0 = {q0:?}: {error}; give a --q0 nearer to it"

@@ -34,6 +34,9 @@ pub struct CertificateProblem<'a> {
     /// r_W: for n > m, the region also holds |q_W - q_W(t0)| <= r_W for the joints W the
     /// task does not move (A3).
     pub free_joint_radius: f64,
+    /// The drive gains' pattern P = diag(w_i), one value per joint (scaled to min 1 here),
+    /// or empty for equal gains: the bounds marked P hold for gains D >= d_min P (B1P).
+    pub drive_pattern: Vec<f64>,
 }
 
 /// How the null space of J enters (A3).
@@ -76,6 +79,8 @@ pub struct CertificateBounds {
     pub joints: Vec<JointDrive>,
     /// The drive trains' friction: viscous inside p and (B5), Coulomb through FC (D3).
     pub friction: FrictionBounds,
+    /// w_i of the pattern P the bounds marked P are for, min 1 (all 1 without one).
+    pub drive_pattern: Vec<f64>,
 }
 
 /// A joint's name and its drive train, as the certificate covers it.
@@ -153,6 +158,21 @@ fn vanishing_columns(
         .collect())
 }
 
+/// `pattern` scaled to min 1, all ones when empty; Err unless one finite value > 0 per joint.
+fn normalized_pattern(pattern: &[f64], n: usize) -> Result<Vec<f64>, RegionError> {
+    if pattern.is_empty() {
+        return Ok(vec![1.0; n]);
+    }
+    let least = pattern.iter().copied().fold(f64::INFINITY, f64::min);
+    if pattern.len() != n || !pattern.iter().all(|w| w.is_finite()) || least.is_nan() || least <= 0.0 {
+        return Err(RegionError::DrivePattern {
+            pattern: pattern.to_vec(),
+            joints: n,
+        });
+    }
+    Ok(pattern.iter().map(|w| w / least).collect())
+}
+
 /// The bounds of docs/certificate.md section 3 over the region R_rho (A3, A6).
 ///
 /// The region is explored as the paper's bounds are ([`crate::tuning::region_bounds`]):
@@ -176,6 +196,7 @@ pub fn certificate_bounds(
     } = *problem;
     assert!(task_gain > 0.0, "the task gain is > 0");
     let (n, m) = (robot.dof(), space.dim());
+    let drive_pattern = normalized_pattern(&problem.drive_pattern, n)?;
     let mut ws = Workspace::new(robot);
     let region = Region::new(
         robot,
@@ -205,7 +226,7 @@ pub fn certificate_bounds(
         }
     }
     let source = CertificateSource {
-        evaluator: CertificateFigureEvaluator::new(space, robot, task_gain, &free.joints),
+        evaluator: CertificateFigureEvaluator::new(space, robot, task_gain, &free.joints, &drive_pattern),
         trajectory,
         radius,
     };
@@ -238,6 +259,7 @@ pub fn certificate_bounds(
             })
             .collect(),
         friction: FrictionBounds::of(robot),
+        drive_pattern,
     };
     let jacobian = bounds.value(Bound::Jacobian);
     let columns = bounds.extreme(Bound::FreeColumns);

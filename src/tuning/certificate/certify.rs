@@ -18,6 +18,8 @@ const BOX_MARGIN: f64 = 1e-3;
 /// edge, so (R9) takes them this much larger (the fresh states of tests/test_certificate.py
 /// come within 1.1 % of them).
 pub const TORQUE_MARGIN: f64 = 0.05;
+/// D / d_min and the bounds' pattern are taken as equal to this relative difference.
+const PATTERN_TOLERANCE: f64 = 1e-9;
 /// Rounds of the box iteration (R3) before it is taken as not settling.
 const BOX_ROUNDS: usize = 10_000;
 
@@ -146,6 +148,12 @@ pub enum CertificateError {
     TargetOutOfReach { c: f64, gamma: f64, c_x: f64 },
     /// (R9): the certified motion may ask a joint for more torque than its drive gives.
     TorqueLimit(TorqueBound),
+    /// D / d_min is below the bounds' pattern P at a joint (B1P needs D >= d_min P).
+    BelowPattern {
+        joint: usize,
+        gains: Vec<f64>,
+        pattern: Vec<f64>,
+    },
 }
 
 impl CertificateError {
@@ -238,6 +246,15 @@ impl fmt::Display for CertificateError {
             CertificateError::TargetOutOfReach { c, gamma, c_x } => write!(
                 f,
                 "no gamma up to {gamma:e} certifies c = {c}: there c_x = {c_x:.4e}"
+            ),
+            CertificateError::BelowPattern {
+                joint,
+                gains,
+                pattern,
+            } => write!(
+                f,
+                "the gains' pattern d_i / d_min = {gains:.4?} is below the bounds' pattern {pattern:.4?} at joint {} (B1P): compute the bounds for this pattern, or with none (equal gains)",
+                joint + 1
             ),
             CertificateError::TorqueLimit(t) => {
                 write!(
@@ -334,10 +351,21 @@ fn check(
             });
         }
     }
+    let d_min = drive.iter().copied().fold(f64::INFINITY, f64::min);
+    let own: Vec<f64> = drive.iter().map(|d| d / d_min).collect();
+    let pattern = &bounds.drive_pattern;
+    if let Some(joint) = (0..n).find(|&i| own[i] < pattern[i] * (1.0 - PATTERN_TOLERANCE)) {
+        return Err(CertificateError::BelowPattern {
+            joint,
+            gains: own,
+            pattern: pattern.clone(),
+        });
+    }
     Ok(DriveSpread {
-        d_min: drive.iter().copied().fold(f64::INFINITY, f64::min),
+        d_min,
         d_max: drive.iter().copied().fold(0.0, f64::max),
         alpha: gains.alpha,
+        follows_pattern: (0..n).all(|i| (own[i] - pattern[i]).abs() <= PATTERN_TOLERANCE * pattern[i]),
     })
 }
 

@@ -15,17 +15,15 @@ pub struct DriveSpread {
     pub d_max: f64,
     /// alpha = ki_i / kp_i, the same for every joint.
     pub alpha: f64,
+    /// D / d_min is the bounds' pattern P (equal gains without one), so JP0, JPL and JPQ
+    /// bound J D^-1 p (B1'); otherwise kJ P0P, kJ PLP, kJ PQP do.
+    pub follows_pattern: bool,
 }
 
 impl DriveSpread {
     /// s_D = sqrt(d_max / d_min) (1 for equal gains).
     pub fn spread(&self) -> f64 {
         (self.d_max / self.d_min).sqrt()
-    }
-
-    /// Unequal gains use kJ P0, kJ PL, kJ PQ for the (B1') bounds.
-    pub fn equal(&self) -> bool {
-        self.d_max <= self.d_min * (1.0 + 1e-12)
     }
 }
 
@@ -38,7 +36,7 @@ pub struct ComparisonSystem {
     pub a: Matrix3<f64>,
     pub b: Vector3<f64>,
     pub y0: Vector3<f64>,
-    /// (V): |v~| <= v0 + v_row . y with v0 = P0 / d_min, v_row = (vX, alpha, 1).
+    /// (V): |v~| <= v0 + v_row . y with v0 = P0P / d_min, v_row = (vX, alpha, 1).
     pub v0: f64,
     pub v_row: Vector3<f64>,
     /// cE, the coefficient of |v~| in the E row.
@@ -62,8 +60,9 @@ pub struct ComparisonSystem {
 /// y0 = (x0, 0, (P0 + PX x0)/d),
 /// ```
 ///
-/// d = d_min, PX = PL + PQ Xbar, JPX = JPL + JPQ Xbar, v0 = P0/d, vX = PX/d; for unequal
-/// gains JP0, JPL, JPQ are replaced by kJ P0, kJ PL, kJ PQ (B1').
+/// d = d_min, PX = PL + PQ Xbar, JPX = JPL + JPQ Xbar, v0 = P0P/d, vX = (PLP + PQP Xbar)/d
+/// (B1P); for gains off the bounds' pattern JP0, JPL, JPQ are replaced by kJ P0P, kJ PLP,
+/// kJ PQP (B1').
 pub fn comparison_system(
     bounds: &CertificateBounds,
     drive: &DriveSpread,
@@ -80,15 +79,19 @@ pub fn comparison_system(
     let g0 = v(Bound::NominalGravityRate);
     let p0 = v(Bound::NominalTorque);
     let px = v(Bound::TorqueGain) + v(Bound::TorqueQuadratic) * box_x;
-    let (jp0, jpx) = if drive.equal() {
+    let (p0_pattern, px_pattern) = (
+        v(Bound::PatternNominalTorque),
+        v(Bound::PatternTorqueGain) + v(Bound::PatternTorqueQuadratic) * box_x,
+    );
+    let (jp0, jpx) = if drive.follows_pattern {
         (
             v(Bound::NominalTaskTorque),
             v(Bound::TaskTorqueGain) + v(Bound::TaskTorqueQuadratic) * box_x,
         )
     } else {
-        (kj * p0, kj * px)
+        (kj * p0_pattern, kj * px_pattern)
     };
-    let (v0, vx) = (p0 / d, px / d);
+    let (v0, vx) = (p0_pattern / d, px_pattern / d);
     let residual_m = v(Bound::NominalPseudoInverseRate)
         + v(Bound::PseudoInverseRate) * k * box_x
         + v(Bound::ProjectedTaskGain)

@@ -21,7 +21,8 @@ const EXACT_COULOMB_JOINTS: usize = 10;
 /// The region bounds of the certificate (docs/certificate.md, section 3), each the
 /// maximum over the region of a per-configuration quantity at (t, q). Symbols as the
 /// doc's; K = k I, u0 = J^+ xd'(t), p = p0 + L x~ + Q[x~] the ideal motion's torque
-/// ([`super::IdealMotion`]), W the joints the task does not move (n > m).
+/// ([`super::IdealMotion`]), P = diag(w_i) the drive gains' pattern (D = d_min P; the
+/// identity without one), W the joints the task does not move (n > m).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Bound {
     /// lambda_max{M}.
@@ -30,11 +31,11 @@ pub enum Bound {
     Jacobian,
     /// kg = |g| (only the paper's unshifted |z| needs it).
     Gravity,
-    /// kG = ||G||, G = dg/dq.
+    /// kG = ||P^-1 G||, G = dg/dq.
     GravityRate,
-    /// G0 = |G u0|: the gravity torque's rate along the ideal motion, x~ = 0 part.
+    /// G0 = |P^-1 G u0|: the gravity torque's rate along the ideal motion, x~ = 0 part.
     NominalGravityRate,
-    /// GL = ||G J^+ K||.
+    /// GL = ||P^-1 G J^+ K||.
     GravityRateGain,
     /// kdJp1 = ||[dJ^+/dq_1 .. dJ^+/dq_n]|| (unfolding norm).
     PseudoInverseRate,
@@ -50,16 +51,22 @@ pub enum Bound {
     NominalChristoffel,
     /// P0 = |p0|.
     NominalTorque,
-    /// JP0 = |J p0|.
+    /// JP0 = |J P^-1 p0|.
     NominalTaskTorque,
     /// PL = ||L||.
     TorqueGain,
-    /// JPL = ||J L||.
+    /// JPL = ||J P^-1 L||.
     TaskTorqueGain,
     /// PQ: unfolding norm of Q.
     TorqueQuadratic,
-    /// JPQ: unfolding norm of J Q.
+    /// JPQ: unfolding norm of J P^-1 Q.
     TaskTorqueQuadratic,
+    /// P0P = |P^-1 p0|.
+    PatternNominalTorque,
+    /// PLP = ||P^-1 L||.
+    PatternTorqueGain,
+    /// PQP: unfolding norm of P^-1 Q.
+    PatternTorqueQuadratic,
     /// P1 = |p'_nom|, p'_nom = d/ds p(t + s, q + s vd) at s = 0 (the only place xd''' enters).
     TorqueRate,
     /// PD = ||dp/dq|| (x~ = xd(t) - h(q) differentiated too).
@@ -76,7 +83,7 @@ pub enum Bound {
 }
 
 impl Bound {
-    pub const ALL: [Bound; 24] = [
+    pub const ALL: [Bound; 27] = [
         Bound::MassMax,
         Bound::Jacobian,
         Bound::Gravity,
@@ -95,6 +102,9 @@ impl Bound {
         Bound::TaskTorqueGain,
         Bound::TorqueQuadratic,
         Bound::TaskTorqueQuadratic,
+        Bound::PatternNominalTorque,
+        Bound::PatternTorqueGain,
+        Bound::PatternTorqueQuadratic,
         Bound::TorqueRate,
         Bound::TorqueSlope,
         Bound::ViscousAcceleration,
@@ -130,6 +140,9 @@ impl Bound {
             Bound::TaskTorqueGain => "JPL",
             Bound::TorqueQuadratic => "PQ",
             Bound::TaskTorqueQuadratic => "JPQ",
+            Bound::PatternNominalTorque => "P0P",
+            Bound::PatternTorqueGain => "PLP",
+            Bound::PatternTorqueQuadratic => "PQP",
             Bound::TorqueRate => "P1",
             Bound::TorqueSlope => "PD",
             Bound::ViscousAcceleration => "kMB",
@@ -145,9 +158,9 @@ impl Bound {
             Bound::MassMax => "largest eigenvalue of M (B7)",
             Bound::Jacobian => "||J|| (B8), (JV)",
             Bound::Gravity => "|g| (only c_z, the unshifted integral)",
-            Bound::GravityRate => "||dg/dq|| (B2)",
-            Bound::NominalGravityRate => "|G J^+ xd'| (B2)",
-            Bound::GravityRateGain => "||G J^+ K|| (B2)",
+            Bound::GravityRate => "||P^-1 dg/dq|| (B2)",
+            Bound::NominalGravityRate => "|P^-1 G J^+ xd'| (B2)",
+            Bound::GravityRateGain => "||P^-1 G J^+ K|| (B2)",
             Bound::PseudoInverseRate => "||[dJ^+/dq_k]_k|| unfolding (B3)",
             Bound::NominalPseudoInverseRate => "||[dJ^+/dq_k xd']_k|| (B3)",
             Bound::ProjectedTaskGain => "||J^+ K J|| (B4)",
@@ -155,11 +168,14 @@ impl Bound {
             Bound::Christoffel => "||[M^-1 C(q, e_k)]_k|| unfolding (B5)",
             Bound::NominalChristoffel => "||M^-1 C(q, J^+ xd')|| (B5)",
             Bound::NominalTorque => "|p0|, ideal torque at x~ = 0 (B1)",
-            Bound::NominalTaskTorque => "|J p0| (B1')",
+            Bound::NominalTaskTorque => "|J P^-1 p0| (B1')",
             Bound::TorqueGain => "||L||, p's part linear in x~ (B1)",
-            Bound::TaskTorqueGain => "||J L|| (B1')",
+            Bound::TaskTorqueGain => "||J P^-1 L|| (B1')",
             Bound::TorqueQuadratic => "Q unfolding, p's quadratic part (B1)",
-            Bound::TaskTorqueQuadratic => "J Q unfolding (B1')",
+            Bound::TaskTorqueQuadratic => "J P^-1 Q unfolding (B1')",
+            Bound::PatternNominalTorque => "|P^-1 p0| (B1P)",
+            Bound::PatternTorqueGain => "||P^-1 L|| (B1P)",
+            Bound::PatternTorqueQuadratic => "P^-1 Q unfolding (B1P)",
             Bound::TorqueRate => "|dp/ds along (1, vd)| (B6)",
             Bound::TorqueSlope => "||dp/dq|| (B6)",
             Bound::ViscousAcceleration => "||M^-1 diag(viscous)|| (B5)",
@@ -346,14 +362,25 @@ pub struct CertificateFigureEvaluator {
     shifted: IdealMotion,
     /// The joints W the task does not move.
     free_joints: Vec<usize>,
+    /// 1 / w_i of the drive gains' pattern P (ones without one).
+    inverse_pattern: DVector<f64>,
 }
 
 impl CertificateFigureEvaluator {
-    pub fn new(space: TaskSpace, robot: &Robot, task_gain: f64, free_joints: &[usize]) -> Self {
+    /// `pattern`: the drive gains' w_i (min 1), or empty for equal gains.
+    pub fn new(
+        space: TaskSpace,
+        robot: &Robot,
+        task_gain: f64,
+        free_joints: &[usize],
+        pattern: &[f64],
+    ) -> Self {
+        let n = robot.dof();
         CertificateFigureEvaluator {
             motion: IdealMotion::new(space, robot, task_gain),
             shifted: IdealMotion::new(space, robot, task_gain),
             free_joints: free_joints.to_vec(),
+            inverse_pattern: DVector::from_fn(n, |i, _| pattern.get(i).map_or(1.0, |w| 1.0 / w)),
         }
     }
 
@@ -382,7 +409,11 @@ impl CertificateFigureEvaluator {
         f[Bound::Jacobian] = spectral_norm(Bound::Jacobian, j)?;
         f[Bound::Gravity] = motion.gravity.norm();
 
-        let gravity_rate = gravity_rate(robot, ws, q);
+        // P^-1 a: each row of a divided by its joint's w_i.
+        let inverse_pattern = &self.inverse_pattern;
+        let scaled =
+            |a: &DMatrix<f64>| DMatrix::from_fn(a.nrows(), a.ncols(), |r, c| a[(r, c)] * inverse_pattern[r]);
+        let gravity_rate = scaled(&gravity_rate(robot, ws, q));
         f[Bound::GravityRate] = spectral_norm(Bound::GravityRate, &gravity_rate)?;
         f[Bound::NominalGravityRate] = (&gravity_rate * &u0).norm();
         f[Bound::GravityRateGain] = k * spectral_norm(Bound::GravityRateGain, &(&gravity_rate * jp))?;
@@ -416,10 +447,16 @@ impl CertificateFigureEvaluator {
 
         let (p0, linear, quadratic) = torque_split(motion, robot, ws);
         f[Bound::NominalTorque] = p0.norm();
-        f[Bound::NominalTaskTorque] = (j * &p0).norm();
         f[Bound::TorqueGain] = spectral_norm(Bound::TorqueGain, &linear)?;
-        f[Bound::TaskTorqueGain] = spectral_norm(Bound::TaskTorqueGain, &(j * &linear))?;
         f[Bound::TorqueQuadratic] = unfolding_norm(Bound::TorqueQuadratic, quadratic.iter())?;
+        let p0 = p0.component_mul(inverse_pattern);
+        let (linear, quadratic): (DMatrix<f64>, Vec<DMatrix<f64>>) =
+            (scaled(&linear), quadratic.iter().map(scaled).collect());
+        f[Bound::PatternNominalTorque] = p0.norm();
+        f[Bound::PatternTorqueGain] = spectral_norm(Bound::PatternTorqueGain, &linear)?;
+        f[Bound::PatternTorqueQuadratic] = unfolding_norm(Bound::PatternTorqueQuadratic, quadratic.iter())?;
+        f[Bound::NominalTaskTorque] = (j * &p0).norm();
+        f[Bound::TaskTorqueGain] = spectral_norm(Bound::TaskTorqueGain, &(j * &linear))?;
         let task_quadratic: Vec<DMatrix<f64>> = quadratic.iter().map(|b| j * b).collect();
         f[Bound::TaskTorqueQuadratic] = unfolding_norm(Bound::TaskTorqueQuadratic, task_quadratic.iter())?;
 

@@ -7,23 +7,47 @@ pub const GAMMA_CEILING: f64 = 1e15;
 const RELATIVE_WIDTH: f64 = 1e-6;
 
 /// The gains but gamma: kp_i, alpha and K fixed, and one gamma added to every joint,
-/// d_i = kp_i + gamma. Every entry of A, b and y0 is non-increasing in d_min and
-/// non-decreasing in s_D = sqrt(d_max / d_min), which falls as the common gamma grows, so
-/// the certificate, once it holds, holds for every larger gamma and c_x falls (R7).
+/// d_i = kp_i + gamma, or with `proportional` to every joint in proportion to its kp,
+/// d_i = kp_i (1 + gamma / min kp), so that D / d_min keeps kp's pattern (the bounds
+/// marked P then take it, (B1P)). Every entry of A, b and y0 is non-increasing in d_min
+/// and non-decreasing in s_D = sqrt(d_max / d_min), which falls or stays as gamma grows,
+/// so the certificate, once it holds, holds for every larger gamma and c_x falls (R7).
 #[derive(Clone, Debug, PartialEq)]
 pub struct GainPattern {
     pub kp: Vec<f64>,
     pub alpha: f64,
     pub task_gain: f64,
+    pub proportional: bool,
 }
 
 impl GainPattern {
     pub fn with_gamma(&self, gamma: f64) -> CertificateGains {
+        let least = self.kp.iter().copied().fold(f64::INFINITY, f64::min);
         CertificateGains {
             kp: self.kp.clone(),
-            gamma: vec![gamma; self.kp.len()],
+            gamma: self
+                .kp
+                .iter()
+                .map(|kp| {
+                    if self.proportional {
+                        kp * gamma / least
+                    } else {
+                        gamma
+                    }
+                })
+                .collect(),
             alpha: self.alpha,
             task_gain: self.task_gain,
+        }
+    }
+
+    /// The drive gains' pattern the bounds are for: kp's when proportional, none (equal
+    /// gains) otherwise.
+    pub fn drive_pattern(&self) -> Vec<f64> {
+        if self.proportional {
+            self.kp.clone()
+        } else {
+            Vec::new()
         }
     }
 }
