@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="puma560_Manipulator" guid="{f69b794e-ea7c-4188-c439-98e06556e891}" description="Manipulator with drive trains (M(q) + diag(armature)) qdd + C(q, qd) qd + g(q) + tau_f(qd) = tau for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="puma560_Manipulator" guid="{9a527883-4acc-4e11-b7a2-0f27a80ebeb3}" description="Manipulator with drive trains (M(q) + diag(armature)) qdd + C(q, qd) qd + g(q) + tau_f(qd) = tau for robot &apos;puma560&apos; (6 DoF, chain base_link -&gt; tool0, task pose)" generationTool="robofmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="puma560_Manipulator" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" />
   <UnitDefinitions>
     <Unit name="N.m">
@@ -303,6 +303,9 @@
       <Real start="0.000002" />
     </ScalarVariable>
     <ScalarVariable name="next_substep" valueReference="75" description="the internal step the next communication step starts with" causality="local" variability="continuous" initial="calculated">
+      <Real unit="s" />
+    </ScalarVariable>
+    <ScalarVariable name="friction_substep" valueReference="76" description="the largest RK4 step that damps the friction, from M(q) at initialization (inf: no friction)" causality="local" variability="discrete" initial="calculated">
       <Real unit="s" />
     </ScalarVariable>
   </ModelVariables>

@@ -166,7 +166,7 @@ impl Harness {
             Call::Reset => (fmi2Reset(c), false),
             Call::SetReal { name, value } => {
                 let vr = self.fmu.vr(name);
-                let infinity_ok = name.starts_with("tau_max[") && *value == f64::INFINITY;
+                let infinity_ok = may_be_infinite(name) && *value == f64::INFINITY;
                 (
                     self.slave.set(&[vr], &[*value]),
                     !value.is_finite() && !infinity_ok,
@@ -179,7 +179,7 @@ impl Harness {
                 let status = self.slave.get(&vrs, &mut out);
                 if status <= Status::Warning {
                     for ((name, _), x) in self.reals.iter().zip(&out) {
-                        let infinity_ok = name.starts_with("tau_max[") && *x == f64::INFINITY;
+                        let infinity_ok = may_be_infinite(name) && *x == f64::INFINITY;
                         if !x.is_finite() && !infinity_ok {
                             return Err(format!("{name} = {x} read with {status:?}"));
                         }
@@ -273,6 +273,11 @@ impl Harness {
 
 fn sequences() -> usize {
     fuzz_settings::from_env("ROBOFMU_FUZZ_SEQUENCES", 1000)
+}
+
+/// The reals whose infinity means something: no torque limit, no friction to damp.
+fn may_be_infinite(name: &str) -> bool {
+    name.starts_with("tau_max[") || name == "friction_substep"
 }
 
 #[test]
