@@ -30,6 +30,9 @@ enum Command {
     Certificate(cli::certificate::CertificateArgs),
     Simulate(cli::simulate::SimulateArgs),
     Animate(cli::animate::AnimateArgs),
+    /// Serves one isolated FMU's calls for `simulate --isolate` (not for users).
+    #[command(name = "fmu-host", hide = true)]
+    FmuHost(cli::fmu_host::FmuHostArgs),
 }
 
 fn main() -> ExitCode {
@@ -86,5 +89,6 @@ fn run(command: Command) -> ExitCode {
         Command::Certificate(args) => cli::certificate::run(&args),
         Command::Simulate(args) => cli::simulate::run(&args),
         Command::Animate(args) => cli::animate::run(&args),
+        Command::FmuHost(args) => cli::fmu_host::run(&args),
     }
 }

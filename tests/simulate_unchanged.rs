@@ -104,6 +104,7 @@ fn the_shipped_systems_run_as_recorded() {
                 settle: None,
                 strict: false,
                 retry: 0,
+                isolation: None,
             };
             let mut progress = AllocatingProgress::default();
             let report = simulate(&request, &mut progress).unwrap();

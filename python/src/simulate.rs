@@ -46,6 +46,7 @@ pub fn simulate(
             settle,
             strict,
             retry: 0,
+            isolation: None,
         };
         run(&request, &mut Silent).map_err(|e| match e {
             SimulateError::Usage(message) => PyValueError::new_err(message),

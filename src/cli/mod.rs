@@ -5,6 +5,7 @@ pub mod bounded_lines;
 pub mod bounds;
 pub mod certificate;
 pub mod export;
+pub mod fmu_host;
 pub mod info;
 pub mod inspect;
 pub mod progress_bar;

@@ -7,7 +7,7 @@ use super::{USAGE_ERROR, fail};
 use robofmu::contract::DesignFile;
 use robofmu::design::read_design;
 use robofmu::master::{
-    Batch, BatchRun, Extremes, Report, Request, Scheme, SimulateError, plot, result_line, simulate,
+    Batch, BatchRun, Extremes, Isolation, Report, Request, Scheme, SimulateError, plot, result_line, simulate,
 };
 use robofmu::progress::Silent;
 use robofmu::replay::{FRAME_RATE, ReplayRequest, RunTable, replay, robot_of_run};
@@ -103,14 +103,61 @@ pub struct SimulateArgs {
     /// counts the retried steps. 0: a failed step ends the run.
     #[arg(long, value_name = "N", default_value_t = 0)]
     retry: u32,
+    /// Run each FMU that robofmu did not generate (its generationTool) in a process of
+    /// its own: a segfault, an abort, a call that hangs past --call-timeout or an FMU
+    /// that runs out of --memory-limit then ends only that process, and the run stops
+    /// with the component, the call, the time, how the process ended and its last log
+    /// lines (exit code 1), what was computed until then still written. Each call then
+    /// crosses a pipe: about 12 us per FMU call on this machine, e.g. 12,000 steps/s
+    /// instead of 80,000 for the CICESE System isolated whole (see BENCHMARKS.md).
+    #[arg(long)]
+    isolate: bool,
+    /// As --isolate, for every FMU, robofmu's too.
+    #[arg(long)]
+    isolate_all: bool,
+    /// With --isolate: the longest one FMU call may take before its process is killed.
+    #[arg(long, value_name = "SECONDS", default_value_t = 10.0)]
+    call_timeout: f64,
+    /// With --isolate: the address space each FMU's process may use (RLIMIT_AS).
+    #[arg(long, value_name = "MB", default_value_t = 4096)]
+    memory_limit: u64,
+}
+
+/// The isolation `args` ask for, or why it cannot be had.
+fn isolation(args: &SimulateArgs) -> Result<Option<Isolation>, String> {
+    if !(args.isolate || args.isolate_all) {
+        return Ok(None);
+    }
+    if !(args.call_timeout > 0.0 && args.call_timeout.is_finite()) {
+        return Err(format!(
+            "--call-timeout {} must be a finite number of seconds > 0",
+            args.call_timeout
+        ));
+    }
+    if args.memory_limit == 0 {
+        return Err("--memory-limit must be at least 1 MB".into());
+    }
+    let host = std::env::current_exe().map_err(|e| {
+        format!("--isolate runs FMUs in processes of this program, which cannot be found: {e}")
+    })?;
+    Ok(Some(Isolation {
+        host,
+        all: args.isolate_all,
+        call_timeout: std::time::Duration::from_secs_f64(args.call_timeout),
+        memory_limit_mb: args.memory_limit,
+    }))
 }
 
 pub fn run(args: &SimulateArgs) -> ExitCode {
     if args.record_every == 0 {
         return fail("--record-every must be at least 1", USAGE_ERROR);
     }
+    let isolation = match isolation(args) {
+        Ok(isolation) => isolation,
+        Err(message) => return fail(message, USAGE_ERROR),
+    };
     if let Some(runs) = &args.batch {
-        return run_batch(args, runs);
+        return run_batch(args, runs, isolation);
     }
     let design = match &args.params {
         Some(path) => match read_design(path) {
@@ -131,6 +178,7 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
         settle: args.settle,
         strict: args.strict,
         retry: args.retry,
+        isolation,
     };
     let report = with_progress(|progress| simulate(&request, progress));
     let report = match report {
@@ -204,7 +252,7 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
 }
 
 /// Runs every line of `runs` on the system loaded once, printing a line per run.
-fn run_batch(args: &SimulateArgs, runs: &Path) -> ExitCode {
+fn run_batch(args: &SimulateArgs, runs: &Path, isolation: Option<Isolation>) -> ExitCode {
     let mut batch = match Batch::load(&args.system) {
         Ok(batch) => batch,
         Err(SimulateError::Usage(message)) => return fail(message, USAGE_ERROR),
@@ -232,8 +280,8 @@ fn run_batch(args: &SimulateArgs, runs: &Path) -> ExitCode {
         let key = serde_json::from_str::<serde_json::Value>(&line)
             .ok()
             .and_then(|v| v.get("key").cloned());
-        let result =
-            BatchRun::parse(&line, k + 1).and_then(|run| batch_run(args, &mut batch, &run, &mut designs));
+        let result = BatchRun::parse(&line, k + 1)
+            .and_then(|run| batch_run(args, &mut batch, &run, &mut designs, isolation.clone()));
         let printed = writeln!(out, "{}", result_line(key.as_ref(), result)).and_then(|()| out.flush());
         if printed.is_err() {
             // The reader went away (e.g. a closed pipe): nothing more to say to anyone.
@@ -249,6 +297,7 @@ fn batch_run(
     batch: &mut Batch,
     run: &BatchRun,
     designs: &mut HashMap<PathBuf, DesignFile>,
+    isolation: Option<Isolation>,
 ) -> Result<serde_json::Value, String> {
     let params = run.params.as_ref().or(args.params.as_ref());
     let design = match params {
@@ -272,6 +321,7 @@ fn batch_run(
         settle: run.settle.or(args.settle),
         strict: args.strict,
         retry: args.retry,
+        isolation,
     };
     let report = batch.run(&request, &mut Silent).map_err(|e| e.to_string())?;
     Ok(report.to_json())

@@ -268,6 +268,7 @@ impl Practical {
             settle: None,
             strict: false,
             retry: 0,
+            isolation: None,
         };
         let report = master::simulate(&request, progress).map_err(|e| e.to_string())?;
         let tracking = report

@@ -44,7 +44,7 @@ impl Batch {
         });
         let mut components = match reset {
             Some(components) => components,
-            None => self.system.instantiate()?,
+            None => self.system.instantiate(request.isolation.as_ref())?,
         };
         let report = run_instances(&self.system, &mut components, request, &mut self.memo, progress);
         if matches!(&report, Ok(report) if report.failure.is_none()) {

@@ -1,9 +1,12 @@
 //! One FMU of a system, FMI 2.0 or 3.0: imported and instantiated with the `fmi` crate,
 //! its variables read from its own modelDescription.xml. The master calls every
-//! component alike, element by element; an FMI 3.0 one moves whole arrays underneath.
+//! component alike, element by element; an FMI 3.0 one moves whole arrays underneath,
+//! and an isolated one (`simulate --isolate`) is called in a process of its own.
 
+pub use super::call_result::{CallError, CallResult, Returned};
 use super::fmi3_import::import_fmi3;
 use super::fmi3_instance::{Fmi3Failure, Fmi3Instance};
+use super::isolated::{Isolated, Isolation};
 use super::log_capture;
 use super::model::parse_fmi2;
 pub use super::model::{Model, ValueType};
@@ -21,26 +24,6 @@ use fmi::fmi3::{Fmi3Error, Fmi3Model, Fmi3Res};
 use fmi::traits::FmiStatus;
 use std::path::Path;
 use std::sync::Arc;
-
-/// What a call that did not fail returned.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Returned {
-    Ok,
-    Warning,
-    /// FMI 2.0's fmi2Pending (an asynchronous step), which this master does not wait for.
-    Pending,
-}
-
-/// A failed FMI call: the call and what it returned (e.g. `fmi2Error`).
-pub struct CallError {
-    pub call: &'static str,
-    pub status: &'static str,
-    /// Discard or Error: the instance may still be set to a state saved before the call
-    /// (after Fatal, or a platform mismatch, nothing may be called but free).
-    pub recoverable: bool,
-}
-
-pub type CallResult = Result<Returned, CallError>;
 
 /// The names of the calls the master makes every step, in the component's FMI version.
 pub struct CallNames {
@@ -64,6 +47,8 @@ const FMI3_CALLS: CallNames = CallNames {
 enum Instance {
     Fmi2(Box<InstanceCS>),
     Fmi3(Box<Fmi3Instance>),
+    /// In a process of its own, which keeps its FMU state too.
+    Isolated(Box<Isolated>),
 }
 
 enum Import {
@@ -83,6 +68,11 @@ pub struct Fmu {
     directory: std::path::PathBuf,
     /// The FMU in messages.
     at: String,
+    /// The archive, and its name in messages, for an isolated process to load it from.
+    source: std::path::PathBuf,
+    shown: String,
+    /// Whether robofmu generated it (its modelDescription's generationTool).
+    robofmus: bool,
 }
 
 pub struct Component {
@@ -97,7 +87,7 @@ pub struct Component {
     /// The one FMU state this component keeps (`save_state`), made at the first save and
     /// overwritten by the next: the `fmi` crate frees a state only with its instance.
     saved_state: Option<FmuState>,
-    _fmu: Arc<Fmu>,
+    fmu: Arc<Fmu>,
     /// The component's slot in the log capture (FMI 3.0's callback does not name it).
     log_slot: usize,
 }
@@ -114,20 +104,23 @@ fn load_error(at: &str, error: fmi::Error) -> String {
     }
 }
 
-/// Why instantiation failed, with what the FMU logged.
+/// Why instantiation failed (`how`, if more is known than that it did), with what the FMU logged.
+fn failed_with_log(at: &str, name: &str, call: &str, how: Option<&str>) -> String {
+    let lines = log_capture::last_lines(name);
+    format!(
+        "{at}: {call} failed{}{}",
+        how.map(|how| format!(": {how}")).unwrap_or_default(),
+        if lines.is_empty() {
+            " (the FMU logged nothing)".to_owned()
+        } else {
+            format!("; its last log lines:\n    {}", lines.join("\n    "))
+        }
+    )
+}
+
 fn instantiate_error(at: &str, name: &str, call: &str, error: fmi::Error) -> String {
     match error {
-        fmi::Error::Instantiation => {
-            let lines = log_capture::last_lines(name);
-            format!(
-                "{at}: {call} failed{}",
-                if lines.is_empty() {
-                    " (the FMU logged nothing)".to_owned()
-                } else {
-                    format!(":\n    {}", lines.join("\n    "))
-                }
-            )
-        }
+        fmi::Error::Instantiation => failed_with_log(at, name, call, None),
         other => load_error(at, other),
     }
 }
@@ -192,6 +185,9 @@ impl Fmu {
         let xml = read_description(unpacked.path(), &at)?;
         let root = parse_xml(&xml, &format!("{at}: modelDescription.xml"))?;
         let version = root.attribute("fmiVersion").unwrap_or_default();
+        let robofmus = root
+            .attribute("generationTool")
+            .is_some_and(|tool| tool.starts_with("robofmu "));
         // Components of one FMU share its library, unless the FMU says they cannot.
         let once_per_process = root
             .child("CoSimulation")
@@ -226,17 +222,33 @@ impl Fmu {
             model: Arc::new(model),
             directory,
             at,
+            source: fmu.to_owned(),
+            shown: shown.to_owned(),
+            robofmus,
         })
     }
 }
 
 impl Component {
-    /// A new instance of `fmu` named `name` (logging on).
-    pub fn instantiate(fmu: &Arc<Fmu>, name: &str) -> Result<Component, String> {
+    /// A new instance of `fmu` named `name` (logging on), in a process of its own if
+    /// `isolation` isolates it.
+    pub fn instantiate(
+        fmu: &Arc<Fmu>,
+        name: &str,
+        isolation: Option<&Isolation>,
+    ) -> Result<Component, String> {
         let log_slot = log_capture::slot(name);
         let at = &fmu.at;
-        let (calls, instance) = match &fmu.import {
-            Import::Fmi3 { import, layout } => {
+        let isolation = isolation.filter(|i| i.isolates(fmu.robofmus));
+        let (calls, instance) = match (&fmu.import, isolation) {
+            (import, Some(isolation)) => {
+                let fmi3 = matches!(import, Import::Fmi3 { .. });
+                let isolated = Isolated::start(isolation, &fmu.source, &fmu.shown, name, fmi3, log_slot)
+                    .map_err(|(call, how)| failed_with_log(at, name, call, Some(&how)))?;
+                let calls = if fmi3 { &FMI3_CALLS } else { &FMI2_CALLS };
+                (calls, Instance::Isolated(Box::new(isolated)))
+            }
+            (Import::Fmi3 { import, layout }, None) => {
                 log_capture::calling(log_slot);
                 let instance = import
                     .instantiate_cs(name, false, true, false, false, &[])
@@ -244,7 +256,7 @@ impl Component {
                 let instance = Instance::Fmi3(Box::new(Fmi3Instance::new(instance, Layout::clone(layout))));
                 (&FMI3_CALLS, instance)
             }
-            Import::Fmi2(import) => {
+            (Import::Fmi2(import), None) => {
                 let instance = import
                     .instantiate_cs(name, false, true)
                     .map_err(|e| instantiate_error(at, name, "fmi2Instantiate", e))?;
@@ -258,7 +270,7 @@ impl Component {
             calls,
             instance,
             saved_state: None,
-            _fmu: Arc::clone(fmu),
+            fmu: Arc::clone(fmu),
             log_slot,
         })
     }
@@ -277,6 +289,7 @@ impl Component {
                 let call = "fmi3EnterInitializationMode";
                 fmi3_returned(instance.enter_initialization_mode(start, stop), call)
             }
+            Instance::Isolated(instance) => instance.setup(start, stop),
         }
     }
 
@@ -289,6 +302,7 @@ impl Component {
                 log_capture::calling(self.log_slot);
                 fmi3_returned(instance.exit_initialization_mode(), "fmi3ExitInitializationMode")
             }
+            Instance::Isolated(instance) => instance.exit_initialization(),
         }
     }
 
@@ -303,6 +317,7 @@ impl Component {
                 log_capture::calling(self.log_slot);
                 fmi3_returned(instance.get_float64(vrs, values), "fmi3GetFloat64")
             }
+            Instance::Isolated(instance) => instance.get_real(vrs, values),
         }
     }
 
@@ -317,6 +332,7 @@ impl Component {
                 log_capture::calling(self.log_slot);
                 fmi3_returned(instance.set_float64(vrs, values), "fmi3SetFloat64")
             }
+            Instance::Isolated(instance) => instance.set_real(vrs, values),
         }
     }
 
@@ -327,6 +343,7 @@ impl Component {
                 log_capture::calling(self.log_slot);
                 fmi3_returned(instance.set_int32(vrs, values), "fmi3SetInt32")
             }
+            Instance::Isolated(instance) => instance.set_integer(vrs, values),
         }
     }
 
@@ -337,9 +354,11 @@ impl Component {
                 log_capture::calling(self.log_slot);
                 fmi3_returned(instance.set_boolean(vrs, values), "fmi3SetBoolean")
             }
+            Instance::Isolated(instance) => instance.set_boolean(vrs, values),
         }
     }
 
+    /// One step from `t` by `h`; an isolated component's is only started (`finish_step`).
     #[inline]
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
         match &mut self.instance {
@@ -356,28 +375,33 @@ impl Component {
                     }),
                 }
             }
+            Instance::Isolated(instance) => instance.start_step(t, h),
         }
     }
 
     /// Why this component's state cannot be saved and restored, if it cannot.
     pub fn why_no_saved_state(&self) -> Option<String> {
         let name = &self.name;
-        match &self.instance {
-            Instance::Fmi3(_) => Some(format!(
+        if matches!(self.fmu.import, Import::Fmi3 { .. }) {
+            Some(format!(
                 "component '{name}' is an FMI 3.0 FMU, and the fmi crate (0.8) this master imports FMUs with has no fmi3GetFMUState and fmi3SetFMUState: use its FMI 2.0 version"
-            )),
-            Instance::Fmi2(_) if !self.model.can_get_and_set_state => Some(format!(
+            ))
+        } else if !self.model.can_get_and_set_state {
+            Some(format!(
                 "component '{name}' does not declare canGetAndSetFMUstate=\"true\" in its modelDescription.xml, so its state cannot be saved and restored"
-            )),
-            Instance::Fmi2(_) => None,
+            ))
+        } else {
+            None
         }
     }
 
     /// Saves the instance's state (fmi2GetFMUstate), over the one saved before.
     pub fn save_state(&mut self) -> CallResult {
         let call = "fmi2GetFMUstate";
-        let Instance::Fmi2(instance) = &mut self.instance else {
-            unreachable!("`why_no_saved_state` refuses FMI 3.0 components");
+        let instance = match &mut self.instance {
+            Instance::Fmi2(instance) => instance,
+            Instance::Isolated(instance) => return instance.save_state(),
+            Instance::Fmi3(_) => unreachable!("`why_no_saved_state` refuses FMI 3.0 components"),
         };
         match &self.saved_state {
             Some(state) => fmi2_returned(instance.update_fmu_state(state).ok(), call),
@@ -390,8 +414,10 @@ impl Component {
 
     /// Sets the instance to the state `save_state` saved last (fmi2SetFMUstate).
     pub fn restore_state(&mut self) -> CallResult {
-        let (Instance::Fmi2(instance), Some(state)) = (&mut self.instance, &self.saved_state) else {
-            unreachable!("a state is restored only after it was saved");
+        let (instance, state) = match (&mut self.instance, &self.saved_state) {
+            (Instance::Isolated(instance), _) => return instance.restore_state(),
+            (Instance::Fmi2(instance), Some(state)) => (instance, state),
+            _ => unreachable!("a state is restored only after it was saved"),
         };
         fmi2_returned(instance.set_fmu_state(state).ok(), "fmi2SetFMUstate")
     }
@@ -404,6 +430,7 @@ impl Component {
                 log_capture::calling(self.log_slot);
                 fmi3_returned(instance.reset(), "fmi3Reset")
             }
+            Instance::Isolated(instance) => instance.reset(),
         }
     }
 
@@ -416,6 +443,36 @@ impl Component {
                 log_capture::calling(self.log_slot);
                 instance.terminate();
             }
+            Instance::Isolated(instance) => instance.terminate(),
+        }
+    }
+
+    /// The status of an isolated component's step, which `do_step` only started (the
+    /// others' steps are done when `do_step` returns).
+    pub fn finish_step(&mut self) -> CallResult {
+        match &mut self.instance {
+            Instance::Isolated(instance) => instance.finish_step(),
+            _ => Ok(Returned::Ok),
+        }
+    }
+
+    pub fn is_isolated(&self) -> bool {
+        matches!(self.instance, Instance::Isolated(_))
+    }
+
+    /// How an isolated component's process ended, once it has.
+    pub fn ended(&self) -> Option<&str> {
+        match &self.instance {
+            Instance::Isolated(instance) => instance.ended(),
+            _ => None,
+        }
+    }
+
+    /// What a failed call did: returned a status, or (isolated) ended its process, and how.
+    pub fn what_failed(&self, error: &CallError) -> String {
+        match self.ended() {
+            Some(how) => how.to_owned(),
+            None => format!("returned {}", error.status),
         }
     }
 }

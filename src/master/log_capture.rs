@@ -1,10 +1,13 @@
 //! The FMUs' log messages, which the `fmi` crate hands to the `log` crate: the last
 //! lines of every instance are kept, to be shown when a call fails. FMI 2.0's carry the
 //! instance name as target; FMI 3.0's do not (the crate passes no instance environment),
-//! so they go to the instance the calling thread last named with [`calling`].
+//! so they go to the instance the calling thread last named with [`calling`]. An isolated
+//! FMU's process forwards its messages over standard error instead ([`install_forwarding`]),
+//! and the master keeps them as they arrive ([`record`]).
 
 use std::cell::Cell;
 use std::collections::VecDeque;
+use std::io::Write;
 use std::sync::Mutex;
 
 /// Lines kept per instance.
@@ -52,31 +55,82 @@ impl log::Log for Capture {
     }
 
     fn log(&self, record: &log::Record) {
-        // Only the FMUs' messages (the fmi crate's own tracing is not the FMU's): FMI 2.0's
-        // from its module `logger`, FMI 3.0's from `fmu`, with the category as target.
-        let fmi3 = match record.module_path() {
-            Some("logger") => false,
-            Some("fmu") => true,
-            _ => return,
+        let Some((fmi3, line)) = fmu_line(record) else {
+            return;
         };
-        let line = format!("[{}] {}", record.level(), record.args());
         let mut lines = self.lines.lock().unwrap_or_else(|e| e.into_inner());
         let k = if fmi3 {
             CALLING.with(Cell::get)
         } else {
             position(&mut lines, record.target())
         };
-        if k >= lines.len() {
-            return;
-        }
-        let kept = &mut lines[k].1;
-        if kept.len() == KEPT {
-            kept.pop_front();
-        }
-        kept.push_back(line);
+        keep(&mut lines, k, line);
     }
 
     fn flush(&self) {}
+}
+
+/// An FMU's message as a line, and whether it is FMI 3.0's; None for other messages.
+fn fmu_line(record: &log::Record) -> Option<(bool, String)> {
+    // Only the FMUs' messages (the fmi crate's own tracing is not the FMU's): FMI 2.0's
+    // from its module `logger`, FMI 3.0's from `fmu`, with the category as target.
+    let fmi3 = match record.module_path() {
+        Some("logger") => false,
+        Some("fmu") => true,
+        _ => return None,
+    };
+    Some((fmi3, format!("[{}] {}", record.level(), record.args())))
+}
+
+/// Keeps `line` as the newest of slot `k`'s (if there is such a slot).
+fn keep(lines: &mut [(String, VecDeque<String>)], k: usize, line: String) {
+    let Some((_, kept)) = lines.get_mut(k) else {
+        return;
+    };
+    if kept.len() == KEPT {
+        kept.pop_front();
+    }
+    kept.push_back(line);
+}
+
+/// Keeps `line` as instance `slot`'s newest: a line an isolated FMU's process sent.
+pub fn record(slot: usize, line: String) {
+    keep(
+        &mut CAPTURE.lines.lock().unwrap_or_else(|e| e.into_inner()),
+        slot,
+        line,
+    );
+}
+
+/// An isolated FMU's process (`fmu_host`) hosts one instance: its messages go to
+/// standard error as they come, which the master reads into its capture (`record`).
+struct Forwarding;
+
+static FORWARDING: Forwarding = Forwarding;
+
+impl log::Log for Forwarding {
+    fn enabled(&self, _: &log::Metadata) -> bool {
+        true
+    }
+
+    fn log(&self, record: &log::Record) {
+        if let Some((_, line)) = fmu_line(record) {
+            // One write per line, so that a crash right after loses none of it.
+            let mut stderr = std::io::stderr().lock();
+            for part in line.lines() {
+                let _ = writeln!(stderr, "{part}");
+            }
+        }
+    }
+
+    fn flush(&self) {}
+}
+
+/// Routes FMU log messages to standard error (in an isolated FMU's process).
+pub fn install_forwarding() {
+    if log::set_logger(&FORWARDING).is_ok() {
+        log::set_max_level(log::LevelFilter::Info);
+    }
 }
 
 /// Routes FMU log messages here (once per process).

@@ -7,11 +7,15 @@
 pub mod allocation_count;
 mod axis;
 mod batch;
+mod call_result;
 mod component;
 mod drive_check;
 mod exchange;
 mod fmi3_import;
 mod fmi3_instance;
+mod fmu_host;
+mod host_protocol;
+mod isolated;
 mod linear_ticks;
 mod log_capture;
 mod log_ticks;
@@ -31,6 +35,8 @@ mod unpacked;
 mod wiring;
 
 pub use batch::{Batch, BatchRun, result_line};
+pub use fmu_host::serve_fmu;
+pub use isolated::{HOST_COMMAND, Isolation};
 pub use plot::{Figure, PlotColumns, plot};
 pub use recorder::Recorder;
 pub use rollback::{RetriedStep, RetriedSteps};
@@ -72,6 +78,9 @@ pub struct Request<'a> {
     /// of half the length, each again so, up to this many halvings (0: a failed step
     /// ends the run). Every FMU must be FMI 2.0 and declare canGetAndSetFMUstate.
     pub retry: u32,
+    /// Run FMUs in processes of their own, each call timed out and the memory limited
+    /// (None: every FMU in this process).
+    pub isolation: Option<Isolation>,
 }
 
 pub struct Report {
@@ -184,7 +193,8 @@ pub fn simulate_loaded(
 ) -> Result<Report, SimulateError> {
     log_capture::install();
     let mut memo = StepLimitMemo::default();
-    run_instances(system, &mut system.instantiate()?, request, &mut memo, progress)
+    let mut components = system.instantiate(request.isolation.as_ref())?;
+    run_instances(system, &mut components, request, &mut memo, progress)
 }
 
 /// Runs `system` on `components`, its instances as they are after instantiation (or a
@@ -243,27 +253,12 @@ fn run_instances(
     assignments.extend(integral_starts);
     parameters::apply(components, &assignments)?;
     for c in components.iter_mut() {
-        let name = c.name.clone();
-        let failed = |e: component::CallError| {
-            let lines = log_capture::last_lines(&name);
-            format!(
-                "component '{name}': {} failed at initialization{}",
-                e.call,
-                lines.last().map(|l| format!(": {l}")).unwrap_or_default()
-            )
-        };
-        c.setup(start, Some(end)).map_err(failed)?;
+        let setup = c.setup(start, Some(end));
+        setup.map_err(|e| initialization_failed(c, &e, " at initialization"))?;
     }
     for c in components.iter_mut() {
-        let name = c.name.clone();
-        c.exit_initialization().map_err(|e| {
-            let lines = log_capture::last_lines(&name);
-            format!(
-                "component '{name}': {} failed{}",
-                e.call,
-                lines.last().map(|l| format!(": {l}")).unwrap_or_default()
-            )
-        })?;
+        let exit = c.exit_initialization();
+        exit.map_err(|e| initialization_failed(c, &e, ""))?;
     }
 
     let mut warnings = Vec::new();
@@ -381,6 +376,19 @@ fn run_instances(
         warnings,
         robot,
     })
+}
+
+/// Why component `c`'s call `e` failed (`when`), with its last log line, and how its
+/// process ended if it was isolated and did.
+fn initialization_failed(c: &Component, e: &component::CallError, when: &str) -> String {
+    let lines = log_capture::last_lines(&c.name);
+    format!(
+        "component '{}': {} failed{when}{}{}",
+        c.name,
+        e.call,
+        c.ended().map(|how| format!(" ({how})")).unwrap_or_default(),
+        lines.last().map(|l| format!(": {l}")).unwrap_or_default()
+    )
 }
 
 /// The resources of the component holding the closed loop's joint positions, when it

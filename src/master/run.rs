@@ -9,7 +9,8 @@
 //! then the point is observed, every component steps to t_k + h, and every output
 //! is read. Nothing is allocated in the loop; every status worse than a warning and
 //! every output that is not finite ends the run, unless `rollback` takes the step again
-//! in shorter steps.
+//! in shorter steps; so does an isolated FMU whose process ended (it crashed, hung or
+//! ran out of memory).
 
 use super::allocation_count::allocations;
 use super::component::{CallError, Component, Returned};
@@ -126,6 +127,8 @@ pub(super) struct Master<'a> {
     timed: bool,
     inside: Duration,
     timed_calls: u32,
+    /// Whether any component is isolated (its steps are awaited apart from their start).
+    isolated: bool,
 }
 
 impl Master<'_> {
@@ -178,11 +181,10 @@ impl Master<'_> {
                 "returned fmi2Pending, which this master does not wait for".into(),
                 false,
             )),
-            Err(CallError {
-                call,
-                status,
-                recoverable,
-            }) => Err(self.failure(c, call, time, format!("returned {status}"), recoverable)),
+            Err(error) => {
+                let what = self.components[c].what_failed(&error);
+                Err(self.failure(c, error.call, time, what, error.recoverable))
+            }
         }
     }
 
@@ -311,10 +313,17 @@ impl Master<'_> {
     }
 
     /// Steps every component from `time` by `h`, then reads the outputs a step changes.
+    /// Isolated components' steps are all started before any is awaited.
     pub(super) fn advance(&mut self, time: f64, h: f64) -> Result<(), Failure> {
         for c in 0..self.components.len() {
             let name = self.components[c].calls.do_step;
             self.call(c, time, name, |component, _| component.do_step(time, h))?;
+        }
+        if self.isolated {
+            for c in 0..self.components.len() {
+                let name = self.components[c].calls.do_step;
+                self.call(c, time, name, |component, _| component.finish_step())?;
+            }
         }
         for c in 0..self.components.len() {
             self.get_outputs(c, time + h, |p| p.after_step.clone())?;
@@ -338,6 +347,7 @@ pub fn run(
     observe: &mut dyn FnMut(f64, &Exchange),
 ) -> (Statistics, Option<Failure>) {
     let count = components.len();
+    let isolated = components.iter().any(Component::is_isolated);
     let mut master = Master {
         components,
         exchange,
@@ -345,6 +355,7 @@ pub fn run(
         timed: false,
         inside: Duration::ZERO,
         timed_calls: 0,
+        isolated,
     };
     // Before the count starts: a progress bar may allocate its label.
     progress.begin("simulating", timing.steps as u64);

@@ -5,6 +5,7 @@
 
 use super::SimulateError;
 use super::component::{Component, Fmu};
+use super::isolated::Isolation;
 use super::unpacked::{Unpacked, unpack};
 use crate::bounded_file::read_text;
 use crate::model::input_limits::MAX_INPUT_FILE_BYTES;
@@ -37,13 +38,14 @@ pub struct LoadedSystem {
 }
 
 impl LoadedSystem {
-    /// A fresh instance of every component, in the system's order.
-    pub fn instantiate(&self) -> Result<Vec<Component>, String> {
+    /// A fresh instance of every component, in the system's order, those `isolation`
+    /// isolates each in a process of its own.
+    pub fn instantiate(&self, isolation: Option<&Isolation>) -> Result<Vec<Component>, String> {
         self.description
             .components
             .iter()
             .zip(&self.fmus)
-            .map(|(c, fmu)| Component::instantiate(fmu, &c.name))
+            .map(|(c, fmu)| Component::instantiate(fmu, &c.name, isolation))
             .collect()
     }
 }

@@ -150,6 +150,7 @@ pub fn recording_request<'a>(system: &'a Path, stop: f64, settings: &'a [String]
         settle: None,
         strict: false,
         retry: 0,
+        isolation: None,
     }
 }
 
