@@ -107,9 +107,10 @@ pub struct SimulateArgs {
     /// its own: a segfault, an abort, a call that hangs past --call-timeout or an FMU
     /// that runs out of --memory-limit then ends only that process, and the run stops
     /// with the component, the call, the time, how the process ended and its last log
-    /// lines (exit code 1), what was computed until then still written. Each call then
-    /// crosses a pipe: about 12 us per FMU call on this machine, e.g. 12,000 steps/s
-    /// instead of 80,000 for the CICESE System isolated whole (see BENCHMARKS.md).
+    /// lines (exit code 1), what was computed until then still written. Each call of an
+    /// isolated FMU then crosses a pipe, about 12 us on a busy 2-core machine: the CICESE
+    /// System isolated whole (--isolate-all, 12 calls a step) ran 6,700 steps/s instead
+    /// of 240,000, 145 us more per step (BENCHMARKS.md).
     #[arg(long)]
     isolate: bool,
     /// As --isolate, for every FMU, robofmu's too.

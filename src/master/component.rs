@@ -6,7 +6,7 @@
 pub use super::call_result::{CallError, CallResult, Returned};
 use super::fmi3_import::import_fmi3;
 use super::fmi3_instance::{Fmi3Failure, Fmi3Instance};
-use super::isolated::{Isolated, Isolation};
+use super::isolated::{Isolated, Isolation, NotStarted};
 use super::log_capture;
 use super::model::parse_fmi2;
 pub use super::model::{Model, ValueType};
@@ -244,7 +244,11 @@ impl Component {
             (import, Some(isolation)) => {
                 let fmi3 = matches!(import, Import::Fmi3 { .. });
                 let isolated = Isolated::start(isolation, &fmu.source, &fmu.shown, name, fmi3, log_slot)
-                    .map_err(|(call, how)| failed_with_log(at, name, call, Some(&how)))?;
+                    .map_err(|not_started| match not_started {
+                        NotStarted::NoHost(message) => format!("{at}: {message}"),
+                        NotStarted::Refused(message) => message,
+                        NotStarted::Ended { call, how } => failed_with_log(at, name, call, Some(&how)),
+                    })?;
                 let calls = if fmi3 { &FMI3_CALLS } else { &FMI2_CALLS };
                 (calls, Instance::Isolated(Box::new(isolated)))
             }

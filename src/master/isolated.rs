@@ -46,6 +46,17 @@ impl Isolation {
     }
 }
 
+/// Why an isolated instance was not made.
+pub enum NotStarted {
+    /// The host could not be run.
+    NoHost(String),
+    /// The host said why the FMU was not loaded or instantiated: the whole message, with
+    /// the component and the FMU's last log lines.
+    Refused(String),
+    /// Its process ended (`how`) during `call`.
+    Ended { call: &'static str, how: String },
+}
+
 /// Why no answer came.
 enum Ending {
     TimedOut,
@@ -78,7 +89,6 @@ pub struct Isolated {
 impl Isolated {
     /// Starts the host for the FMU `fmu` (`shown` names it in messages), FMI 3.0 when
     /// `fmi3`, and instantiates it as `name`; its log lines go to log slot `slot`.
-    /// On failure, the call that failed and what happened.
     pub fn start(
         isolation: &Isolation,
         fmu: &Path,
@@ -86,7 +96,7 @@ impl Isolated {
         name: &str,
         fmi3: bool,
         slot: usize,
-    ) -> Result<Isolated, (&'static str, String)> {
+    ) -> Result<Isolated, NotStarted> {
         let mut child = Command::new(&isolation.host)
             .arg(HOST_COMMAND)
             .arg("--memory-limit")
@@ -96,13 +106,10 @@ impl Isolated {
             .stderr(Stdio::piped())
             .spawn()
             .map_err(|e| {
-                (
-                    "starting its process",
-                    format!(
-                        "cannot run {} {HOST_COMMAND}: {e} (--isolate runs each FMU in a process of the robofmu program)",
-                        isolation.host.display()
-                    ),
-                )
+                NotStarted::NoHost(format!(
+                    "cannot run {} {HOST_COMMAND}: {e} (--isolate runs each FMU in a process of the robofmu program)",
+                    isolation.host.display()
+                ))
             })?;
         let mut isolated = Isolated {
             pid: child.id() as libc::pid_t,
@@ -125,14 +132,19 @@ impl Isolated {
             name: name.to_owned(),
         };
         let instantiate = isolated.name(&call);
-        match isolated.exchange(call) {
+        let answer = isolated.exchange(call);
+        let ended = |isolated: &Isolated| NotStarted::Ended {
+            call: instantiate,
+            how: isolated.ended.clone().unwrap_or_default(),
+        };
+        match answer {
             Ok(Answer::Instantiated(Ok(()))) => Ok(isolated),
-            Ok(Answer::Instantiated(Err(message))) => Err((instantiate, message)),
-            Ok(other) => Err((
-                instantiate,
-                isolated.garbled(instantiate, &other).status.to_owned(),
-            )),
-            Err(_) => Err((instantiate, isolated.ended.clone().unwrap_or_default())),
+            Ok(Answer::Instantiated(Err(message))) => Err(NotStarted::Refused(message)),
+            Ok(other) => {
+                isolated.garbled(instantiate, &other);
+                Err(ended(&isolated))
+            }
+            Err(_) => Err(ended(&isolated)),
         }
     }
 

@@ -103,7 +103,8 @@ pub fn record(slot: usize, line: String) {
 }
 
 /// An isolated FMU's process (`fmu_host`) hosts one instance: its messages go to
-/// standard error as they come, which the master reads into its capture (`record`).
+/// standard error as they come, which the master reads into its capture (`record`),
+/// and are kept as the master keeps them.
 struct Forwarding;
 
 static FORWARDING: Forwarding = Forwarding;
@@ -121,6 +122,8 @@ impl log::Log for Forwarding {
                 let _ = writeln!(stderr, "{part}");
             }
         }
+        // Kept here too, for the host's own messages (a failed instantiation's).
+        CAPTURE.log(record);
     }
 
     fn flush(&self) {}
