@@ -108,9 +108,10 @@ pub struct SimulateArgs {
     /// that runs out of --memory-limit then ends only that process, and the run stops
     /// with the component, the call, the time, how the process ended and its last log
     /// lines (exit code 1), what was computed until then still written. Each call of an
-    /// isolated FMU then crosses a pipe, about 12 us on a busy 2-core machine: the CICESE
+    /// isolated FMU then crosses a pipe, 12 to 35 us on a busy 2-core machine: the CICESE
     /// System isolated whole (--isolate-all, 12 calls a step) ran 6,700 steps/s instead
-    /// of 240,000, 145 us more per step (BENCHMARKS.md).
+    /// of 240,000, 145 us more per step; with a PythonFMU velocity PI isolated alone (4
+    /// calls a step), 4,000 instead of 9,000, 130 us more (BENCHMARKS.md).
     #[arg(long)]
     isolate: bool,
     /// As --isolate, for every FMU, robofmu's too.
