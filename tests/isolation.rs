@@ -338,3 +338,23 @@ fn an_isolated_system_computes_what_it_computes_in_process() {
     assert_eq!(retried.retried.count, 2);
     assert_same_record(&retried, &cicese_run(false, 2e-3, &refusing, 1));
 }
+
+#[test]
+fn a_limit_that_allows_nothing_is_refused() {
+    for (flag, value, message) in [
+        (
+            "--call-timeout",
+            "0",
+            "--call-timeout 0 must be a finite number of seconds > 0",
+        ),
+        ("--memory-limit", "0", "--memory-limit must be at least 1 MB"),
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_robofmu"))
+            .args(["simulate", "system.ssp", "--isolate", flag, value])
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{stderr}");
+        assert!(stderr.contains(message), "{stderr}");
+    }
+}
