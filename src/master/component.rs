@@ -6,7 +6,8 @@
 pub use super::call_result::{CallError, CallResult, Returned};
 use super::fmi3_import::import_fmi3;
 use super::fmi3_instance::{Fmi3Failure, Fmi3Instance};
-use super::isolated::{Isolated, Isolation, NotStarted};
+use super::isolated::Isolated;
+use super::isolation::{Isolation, NotStarted};
 use super::log_capture;
 use super::model::parse_fmi2;
 pub use super::model::{Model, ValueType};

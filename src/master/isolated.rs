@@ -11,51 +11,18 @@
 
 use super::call_result::{CallError, CallResult, Returned};
 use super::host_protocol::{Answer, Call, frame, payload_length};
+use super::isolation::{HOST_COMMAND, Isolation, NotStarted};
 use super::log_capture;
 use std::borrow::Cow;
 use std::io::{Read, Write};
 use std::os::fd::{AsRawFd, RawFd};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{ChildStderr, ChildStdin, ChildStdout, Command, Stdio};
 use std::time::{Duration, Instant};
 
 /// How long the last log lines of an ended process are awaited (a grandchild it started
 /// may hold its standard error open).
 const LAST_LINES_WAIT: Duration = Duration::from_secs(1);
-
-/// The hidden subcommand of `robofmu` that serves one isolated FMU.
-pub const HOST_COMMAND: &str = "fmu-host";
-
-/// Which FMUs run in processes of their own, and how they are limited.
-#[derive(Clone, Debug)]
-pub struct Isolation {
-    /// The `robofmu` program, run as `robofmu fmu-host`.
-    pub host: PathBuf,
-    /// Every FMU, robofmu's too (else only those another tool generated).
-    pub all: bool,
-    /// The longest an FMU call may take before its process is killed.
-    pub call_timeout: Duration,
-    /// The address space of each FMU's process (RLIMIT_AS), in MB.
-    pub memory_limit_mb: u64,
-}
-
-impl Isolation {
-    /// Whether an FMU runs isolated: robofmu's own (`robofmus`) only with `all`.
-    pub fn isolates(&self, robofmus: bool) -> bool {
-        self.all || !robofmus
-    }
-}
-
-/// Why an isolated instance was not made.
-pub enum NotStarted {
-    /// The host could not be run.
-    NoHost(String),
-    /// The host said why the FMU was not loaded or instantiated: the whole message, with
-    /// the component and the FMU's last log lines.
-    Refused(String),
-    /// Its process ended (`how`) during `call`.
-    Ended { call: &'static str, how: String },
-}
 
 /// Why no answer came.
 enum Ending {

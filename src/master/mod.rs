@@ -13,9 +13,17 @@ mod drive_check;
 mod exchange;
 mod fmi3_import;
 mod fmi3_instance;
+// The process host of `--isolate` needs Unix (the Windows build is the FMUs' DLL alone).
+#[cfg(unix)]
 mod fmu_host;
+#[cfg(unix)]
 mod host_protocol;
+#[cfg(unix)]
 mod isolated;
+#[cfg_attr(not(unix), path = "isolated_unsupported.rs")]
+#[cfg(not(unix))]
+mod isolated;
+mod isolation;
 mod linear_ticks;
 mod log_capture;
 mod log_ticks;
@@ -35,8 +43,11 @@ mod unpacked;
 mod wiring;
 
 pub use batch::{Batch, BatchRun, result_line};
+#[cfg(unix)]
 pub use fmu_host::serve_fmu;
-pub use isolated::{HOST_COMMAND, Isolation};
+#[cfg(not(unix))]
+pub use isolated::serve_fmu;
+pub use isolation::{HOST_COMMAND, Isolation};
 pub use plot::{Figure, PlotColumns, plot};
 pub use recorder::Recorder;
 pub use rollback::{RetriedStep, RetriedSteps};

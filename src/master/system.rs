@@ -5,7 +5,7 @@
 
 use super::SimulateError;
 use super::component::{Component, Fmu};
-use super::isolated::Isolation;
+use super::isolation::Isolation;
 use super::unpacked::{Unpacked, unpack};
 use crate::bounded_file::read_text;
 use crate::model::input_limits::MAX_INPUT_FILE_BYTES;
