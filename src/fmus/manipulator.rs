@@ -60,8 +60,9 @@ impl Manipulator {
         let plant = PlantState::declare(&mut t, defaults, &LIMIT_INPUT_TORQUE, &MAX_RK4_STEP, 1e-3);
         let tolerance = t.real(&STIFF_TOLERANCE, DEFAULT_TOLERANCE);
         let next_substep = t.real(&NEXT_SUBSTEP, 1e-3);
-        let friction_substep = t.real(&FRICTION_SUBSTEP, f64::INFINITY);
-        t.allow_infinity(&(friction_substep..friction_substep + 1));
+        let friction_substep = t.reals(&FRICTION_SUBSTEP, |_| f64::INFINITY);
+        t.allow_infinity(&friction_substep);
+        let friction_substep = friction_substep.start;
         let table = t.finish();
         let zeros = || DVector::zeros(n);
         let stages = RungeKutta {
